@@ -1,0 +1,60 @@
+#pragma once
+// A run: setup, the time loop with output, history and progress, and a summary at the end.
+#include <mpi.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "shard/analysis/conservation.hpp"
+#include "shard/config/config.hpp"
+#include "shard/core/particle_store.hpp"
+#include "shard/integrate/propagator.hpp"
+#include "shard/parallel/domain.hpp"
+
+namespace shard::app {
+
+// A problem with the run's inputs found after the deck was read (e.g. the output directory).
+class InputError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  bool write_output = true; // dumps, XDMF and history (tests may run without)
+  bool force = false;       // allow writing into a directory that holds an earlier run
+  bool progress = true;     // progress lines and summary on rank 0
+};
+
+struct RunSummary {
+  std::int64_t steps = 0;
+  double time = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  analysis::Totals initial, final;
+  double energy_error = 0.0;   // |E - E0| / E0
+  double momentum_error = 0.0; // |P - P0| / sum |m v|
+  integrate::PhaseTimes phases;
+  int dumps = 0;
+};
+
+class Simulation {
+public:
+  Simulation(config::Config cfg, MPI_Comm comm, RunOptions options = {});
+  RunSummary run();
+  const core::ParticleStore& store() const { return store_; }
+  const config::Config& config() const { return cfg_; }
+
+private:
+  void write_dump(double time, std::int64_t step);
+
+  config::Config cfg_;
+  RunOptions options_;
+  parallel::Domain domain_;
+  core::ParticleStore store_;
+  std::unique_ptr<integrate::Propagator> propagator_;
+  struct Output;
+  std::shared_ptr<Output> output_;
+};
+
+} // namespace shard::app

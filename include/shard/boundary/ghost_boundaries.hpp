@@ -1,0 +1,48 @@
+#pragma once
+// Reflecting planes and periodic boxes by ghost particles (Monaghan 1994 mirror particles;
+// periodic images). Ghosts are appended after the real particles of the store; each is the image
+// of a source particle (real or an earlier ghost, so corners get their double images) under the
+// boundary's transformation. Positions transform as points, velocities as vectors (reflection
+// flips the normal component), scalars are copied.
+#include <cstddef>
+#include <vector>
+
+#include "shard/config/config.hpp"
+#include "shard/core/particle_store.hpp"
+
+namespace shard::boundary {
+
+class GhostBoundaries {
+public:
+  GhostBoundaries(const std::vector<config::Boundary>& boundaries, int dim);
+
+  bool empty() const { return planes_.empty(); }
+
+  // Rebuild the ghost set from the real particles' positions: a particle gets an image under a
+  // boundary when it lies within `reach` of it. Copies every field.
+  void generate(core::ParticleStore& s, double reach);
+  // Copy the given fields from the sources again (after a stage changed them).
+  void refresh(core::ParticleStore& s, const std::vector<std::vector<double>*>& scalars,
+               const std::vector<std::vector<double>*>& vectors) const;
+  // Wrap real particles that left a periodic box back into it.
+  void wrap_periodic(core::ParticleStore& s) const;
+
+private:
+  struct Image {
+    config::BoundaryType type;
+    double n[3];      // reflecting: unit normal
+    double offset;    // reflecting: n.x of the plane
+    int axis;         // periodic
+    double lo, hi;    // periodic
+  };
+  void transform_point(const Image& b, int side, const double* in, double* out) const;
+  void transform_vector(const Image& b, const double* in, double* out) const;
+
+  int dim_;
+  std::vector<Image> planes_;
+  // Per ghost (index k = ghost - n_real): source particle, boundary and side (periodic +-1).
+  std::vector<std::size_t> source_;
+  std::vector<int> boundary_, side_;
+};
+
+} // namespace shard::boundary

@@ -1,0 +1,151 @@
+#pragma once
+// The validated run configuration: what a deck means, in SI units, after every key has been
+// checked. The solver reads only this struct, never the TOML tree.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shard::config {
+
+using Vec3 = std::array<double, 3>; // unused trailing components are zero
+
+enum class Geometry { one_d, two_d, three_d };
+enum class KernelType { cubic_spline, wendland_c2, wendland_c4 };
+enum class DensityMethod { summation, continuity };
+enum class Lattice { cubic, hcp };
+enum class ShapeType { segment, rectangle, disk, annulus, box, sphere, cylinder, plate };
+enum class EosType { ideal_gas };
+enum class BoundaryType { reflecting, periodic };
+
+int dimension(Geometry g);
+
+// A place in the deck, for error messages that name file:line:col.
+struct SourcePosition {
+  int line = 0;
+  int column = 0;
+};
+
+struct RunSection {
+  std::string title;
+  Geometry geometry = Geometry::three_d;
+  double end_time = 0.0;       // s, required, > 0
+  std::int64_t max_steps = -1; // -1: no limit
+  std::uint64_t seed = 1;      // lattice jitter (and later flaws) depend on (seed, particle id)
+};
+
+struct ArtificialViscosity {
+  double alpha = 1.0; // Monaghan-Gingold linear coefficient
+  double beta = 2.0;  // quadratic (von Neumann-Richtmyer) coefficient
+  bool balsara = false;
+  double epsilon = 0.01; // eta^2 = epsilon h^2 regularisation of the pair viscosity
+};
+
+struct SphSection {
+  KernelType kernel = KernelType::cubic_spline;
+  double h_over_dx = 1.3; // smoothing length over particle spacing, h = eta (m/rho)^(1/d)
+  DensityMethod density = DensityMethod::summation;
+  ArtificialViscosity viscosity;
+  double xsph = 0.0; // XSPH epsilon, 0 disables
+};
+
+struct TimeSection {
+  double cfl = 0.3;            // Courant number, 0 < cfl < 1
+  double force_factor = 0.25;  // dt <= force_factor sqrt(h/|a|)
+  double max_growth = 1.1;     // dt_{n+1} <= max_growth dt_n
+  double dt_initial = 0.0;     // s, 0: from the limits
+  double dt_min = 0.0;         // s, 0: no floor check
+};
+
+struct OutputSection {
+  std::string dir = "out";
+  std::string basename; // default: the deck file's stem
+  double every = 0.0;   // s between dumps, 0: first and last only
+  std::vector<std::string> fields; // empty: all registered fields
+  std::int64_t progress_every = 100;  // steps between progress lines
+  double progress_seconds = 10.0;     // or seconds of wall clock, whichever first
+};
+
+struct EosParameters {
+  EosType type = EosType::ideal_gas;
+  double gamma = 1.4; // ideal gas: ratio of specific heats, > 1
+};
+
+struct Material {
+  std::string name;
+  double density = 0.0; // kg/m^3, reference density, > 0
+  EosParameters eos;
+  SourcePosition where;
+};
+
+struct RadialVelocity {
+  Vec3 center{0, 0, 0};
+  double speed = 0.0; // m/s, velocity = speed * (x - center)/|x - center|; negative inwards
+};
+
+struct Shape {
+  ShapeType type = ShapeType::box;
+  // segment, rectangle, box: min/max corners.
+  Vec3 min{0, 0, 0};
+  Vec3 max{0, 0, 0};
+  // disk, annulus, sphere: center, radius (annulus: inner_radius < radius).
+  // cylinder: center is the centre of the base, axis the unit axis, length along it.
+  // plate: a box given by its centre, its thickness along `axis` and lateral `width`.
+  Vec3 center{0, 0, 0};
+  double radius = 0.0;
+  double inner_radius = 0.0;
+  Vec3 axis{0, 0, 1};
+  double length = 0.0;
+  double thickness = 0.0;
+  std::array<double, 2> width{0, 0};
+};
+
+struct Body {
+  std::string material; // name of a [[material]]
+  int material_index = -1;
+  Shape shape;
+  double spacing = 0.0; // m, lattice spacing, > 0
+  Lattice lattice = Lattice::cubic;
+  Vec3 velocity{0, 0, 0};
+  std::optional<RadialVelocity> radial_velocity;
+  double internal_energy = 0.0; // J/kg
+  std::optional<double> density; // kg/m^3, overrides the material density for this body
+  double jitter = 0.0;           // fraction of spacing, 0 <= jitter < 0.5
+  SourcePosition where;
+};
+
+// Energy added at t = 0 to the particles within `radius` of `center`, shared in proportion to
+// mass (the Sedov point blast). If no particle lies inside, the nearest particle takes it all.
+struct EnergyDeposit {
+  Vec3 center{0, 0, 0};
+  double radius = 0.0; // m, >= 0
+  double energy = 0.0; // J (per unit length in 2D, per unit area in 1D), > 0
+};
+
+struct Boundary {
+  BoundaryType type = BoundaryType::reflecting;
+  // reflecting: a plane through `point` with unit `normal` pointing into the material.
+  Vec3 point{0, 0, 0};
+  Vec3 normal{1, 0, 0};
+  // periodic: the axis (0, 1, 2) and its extent [min, max).
+  int axis = 0;
+  double min = 0.0;
+  double max = 0.0;
+  SourcePosition where;
+};
+
+struct Config {
+  std::string deck_path;
+  std::string deck_text; // stored verbatim in every output file
+  RunSection run;
+  SphSection sph;
+  TimeSection time;
+  OutputSection output;
+  std::vector<Material> materials;
+  std::vector<Body> bodies;
+  std::vector<EnergyDeposit> deposits;
+  std::vector<Boundary> boundaries;
+};
+
+} // namespace shard::config

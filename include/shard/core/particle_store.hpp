@@ -1,0 +1,61 @@
+#pragma once
+// The particle store: structure of arrays, one contiguous array per field, owned particles first
+// and ghost copies after them. Fields are registered by name so that output, exchange and
+// reordering iterate over one registry.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shard::core {
+
+struct FieldInfo {
+  std::string name;
+  int components; // 1 or the dimension
+  std::string unit;
+  std::vector<double>* data;
+};
+
+class ParticleStore {
+public:
+  explicit ParticleStore(int dim);
+
+  int dim() const { return dim_; }
+  std::size_t size() const { return n_total_; }   // owned + ghosts
+  std::size_t n_real() const { return n_real_; }  // particles of the problem (not ghosts)
+
+  // Resize to n real particles and drop ghosts.
+  void resize_real(std::size_t n);
+  // Keep the real particles, make room for n_ghost ghosts after them.
+  void resize_ghosts(std::size_t n_ghost);
+  // Apply a permutation to the real particles: new[k] = old[order[k]].
+  void permute_real(const std::vector<std::size_t>& order);
+
+  const std::vector<FieldInfo>& fields() const { return registry_; }
+  const FieldInfo* find(const std::string& name) const;
+
+  // Identity and material.
+  std::vector<std::int64_t> id;
+  std::vector<std::int32_t> material;
+  // Kinematics (dim components per particle, interleaved).
+  std::vector<double> x, v, a;
+  // Scalars.
+  std::vector<double> m, rho, u, p, cs, h;
+  std::vector<double> drho_dt, du_dt;
+  std::vector<double> div_v, curl_v; // for the Balsara switch
+  std::vector<double> neighbours;    // neighbour count, a diagnostic
+  std::vector<double> xsph;          // XSPH velocity correction (dim components)
+  // Integrator state at the half step (kick-drift-kick).
+  std::vector<double> v_half, u_half, rho_half;
+
+private:
+  void add(const std::string& name, int components, const std::string& unit,
+           std::vector<double>& data);
+  void resize_all(std::size_t n);
+
+  int dim_;
+  std::size_t n_real_ = 0;
+  std::size_t n_total_ = 0;
+  std::vector<FieldInfo> registry_;
+};
+
+} // namespace shard::core

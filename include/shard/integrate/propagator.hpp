@@ -1,0 +1,48 @@
+#pragma once
+// The propagator: the sequence of one time step, in one place.
+//
+// Kick-drift-kick leapfrog (velocity Verlet; Springel 2005, MNRAS 364, 1105, sec. 2.4), second
+// order, with the internal energy (and, for continuity density, the density) advanced like the
+// velocity:
+//   v^{n+1/2} = v^n + dt/2 a^n,          u^{n+1/2} = u^n + dt/2 (du/dt)^n
+//   x^{n+1}   = x^n + dt (v^{n+1/2} + xsph^n)
+//   rates at n+1 from x^{n+1} and the predicted v* = v^{n+1/2} + dt/2 a^n, u* likewise
+//   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}, u^{n+1} = u^{n+1/2} + dt/2 (du/dt)^{n+1}
+// The rate evaluation: smoothing lengths from density, space-filling-curve ordering, ghosts,
+// neighbour lists, density sums, equation of state, momentum and energy sums.
+#include <memory>
+#include <vector>
+
+#include "shard/config/config.hpp"
+#include "shard/core/particle_store.hpp"
+#include "shard/material/eos/equation_of_state.hpp"
+#include "shard/parallel/domain.hpp"
+
+namespace shard::integrate {
+
+// Wall-clock seconds spent in each phase, summed over the steps.
+struct PhaseTimes {
+  double neighbours = 0.0; // ordering, ghosts, cell lists
+  double density = 0.0;
+  double eos = 0.0;
+  double forces = 0.0;
+  double update = 0.0;
+  double communication = 0.0;
+  double total() const { return neighbours + density + eos + forces + update + communication; }
+};
+
+class Propagator {
+public:
+  virtual ~Propagator() = default;
+  // Rates at the initial state; returns the first time step the limits allow.
+  virtual double initialise() = 0;
+  // Advance by dt; returns the time step the limits allow for the next step.
+  virtual double step(double dt) = 0;
+  virtual const PhaseTimes& times() const = 0;
+  virtual std::size_t pair_count() const = 0; // neighbour pairs of this rank, last evaluation
+};
+
+std::unique_ptr<Propagator> make_propagator(const config::Config& cfg, core::ParticleStore& s,
+                                            parallel::Domain& domain);
+
+} // namespace shard::integrate

@@ -1,0 +1,69 @@
+#pragma once
+// Particle dumps: one HDF5 file per output time, written collectively by all ranks through
+// MPI-IO. Row i of every dataset holds the particle with global id i, so a dump does not depend
+// on the number of ranks or on how particles were distributed. docs/output-format.md describes
+// the layout.
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <mpi.h>
+
+namespace shard::io {
+
+// A per-particle double field: n_local * components values, particle-major
+// (data[i * components + c]).
+struct FieldView {
+  std::string name;
+  int components = 1;
+  std::string unit; // SI, e.g. "m", "m/s", "kg/m^3", "Pa", "J/kg"
+  const double* data = nullptr;
+};
+
+// A per-particle integer label, e.g. "material".
+struct IntFieldView {
+  std::string name;
+  const std::int32_t* data = nullptr;
+};
+
+struct DumpHeader {
+  double time = 0.0; // s
+  std::int64_t step = 0;
+  int dimension = 3;
+  std::string title;
+  std::string deck_text;
+  std::string code_version;
+};
+
+// Writes one dump collectively; every rank of comm must call it with its own particles (any
+// order, any count including zero). local_ids[i] is the global id of local row i; the ids over
+// all ranks must be exactly 0..n_global-1, each once. Every rank must pass the same field list
+// (names, components, units, in the same order); the header is taken from rank 0. One field must
+// be "x" with dimension components: it also becomes the zero-padded (n, 3) "coordinates" dataset.
+// The file is written to path + ".tmp" and renamed to path when complete. On any failure all
+// ranks throw std::runtime_error carrying the same message, which names the path.
+void write_dump(MPI_Comm comm, const std::string& path, const DumpHeader& header,
+                std::int64_t n_global, std::span<const std::int64_t> local_ids,
+                const std::vector<FieldView>& fields, const std::vector<IntFieldView>& int_fields);
+
+// Everything in a dump, in global id order. fields holds every double dataset, including the
+// derived "coordinates" (n, 3); components gives the second extent of each (1 for a
+// one-dimensional dataset); units holds the "unit" attribute of every dataset.
+struct DumpContents {
+  DumpHeader header;
+  std::int64_t n = 0;
+  std::vector<std::int64_t> ids;
+  std::map<std::string, std::vector<double>> fields;
+  std::map<std::string, int> components;
+  std::map<std::string, std::vector<std::int32_t>> int_fields;
+  std::map<std::string, std::string> units;
+};
+
+// Reads a whole dump on the calling process alone (no MPI communication). Throws
+// std::runtime_error naming the path if the file is missing, is not HDF5, is not a Shard dump,
+// is truncated, or has datasets whose shapes do not match.
+DumpContents read_dump(const std::string& path);
+
+} // namespace shard::io

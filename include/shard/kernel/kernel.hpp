@@ -1,0 +1,33 @@
+#pragma once
+// A smoothing kernel W(r, h) = sigma_d / h^d f(r/h) and its radial derivative, for any of the
+// shape functions f in this directory. Hot loops are templated on the shape so that f inlines.
+#include <cmath>
+
+#include "shard/kernel/cubic_spline.hpp"
+#include "shard/kernel/wendland_c2.hpp"
+#include "shard/kernel/wendland_c4.hpp"
+
+namespace shard::kernel {
+
+template <int D> constexpr double ipow(double x) {
+  if constexpr (D == 1) return x;
+  else if constexpr (D == 2) return x * x;
+  else return x * x * x;
+}
+
+template <class Shape, int D> struct Kernel {
+  static constexpr int dim = D;
+  static constexpr double support = Shape::support;
+  // W(r, h)
+  static double w(double r, double h) {
+    const double hinv = 1.0 / h;
+    return Shape::sigma() * ipow<D>(hinv) * Shape::f(r * hinv);
+  }
+  // dW/dr (r, h); the gradient is dW/dr * r_vec / r.
+  static double dw_dr(double r, double h) {
+    const double hinv = 1.0 / h;
+    return Shape::sigma() * ipow<D>(hinv) * hinv * Shape::df(r * hinv);
+  }
+};
+
+} // namespace shard::kernel

@@ -1,0 +1,44 @@
+#pragma once
+// Neighbour search on a uniform cell list (Hockney & Eastwood 1988). A pair (i, j) are
+// neighbours when r_ij < kappa max(h_i, h_j) (gather-scatter), which keeps pair forces built on
+// the symmetrised kernel gradient equal and opposite for variable h.
+//
+// Cells have the size kappa h_median. A particle whose support fits in one cell finds all its
+// partners in the 3^d cells around it. A particle with a larger support ("wide" particle) searches
+// as many cells as its support needs, and scatters itself into the lists of the particles that
+// would not have searched far enough to find it; so the lists are exact for any h distribution.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace shard::neighbour {
+
+class CellList {
+public:
+  // Build the neighbour lists of particles [first, last) against all n particles.
+  // x: dim interleaved coordinates, h: smoothing lengths, kappa: kernel support in units of h.
+  template <int D>
+  void build(const double* x, const double* h, std::size_t n, std::size_t first,
+             std::size_t last, double kappa);
+
+  std::span<const std::int32_t> neighbours(std::size_t i) const {
+    const std::size_t k = i - first_;
+    return {list_.data() + offset_[k], list_.data() + offset_[k + 1]};
+  }
+  std::size_t first() const { return first_; }
+  std::size_t last() const { return last_; }
+  std::size_t total_pairs() const { return list_.size(); }
+
+private:
+  std::size_t first_ = 0, last_ = 0;
+  std::vector<std::size_t> offset_;
+  std::vector<std::int32_t> list_;
+  // Cell grid.
+  std::vector<std::int64_t> cell_of_;   // per particle
+  std::vector<std::size_t> cell_start_; // CSR over cells
+  std::vector<std::int32_t> cell_members_;
+  std::vector<std::pair<std::int32_t, std::int32_t>> scattered_; // (i, wide j) extras
+};
+
+} // namespace shard::neighbour

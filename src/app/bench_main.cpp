@@ -1,0 +1,105 @@
+// shard-bench: times the phases of a step on a fixed problem, the 3D Sedov blast on a 50^3
+// lattice for 20 steps, and prints particle-steps per second per core.
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "shard/app/simulation.hpp"
+#include "shard/config/deck.hpp"
+
+namespace {
+
+std::string sedov_deck(int n, int steps, const std::string& kernel, double eta) {
+  const double dx = 1.0 / n;
+  char buf[2048];
+  std::snprintf(buf, sizeof buf, R"([run]
+title = "shard-bench: 3D Sedov, %d^3 particles"
+geometry = "3d"
+end_time = 1.0
+max_steps = %d
+
+[sph]
+kernel = "%s"
+h_over_dx = %g
+
+[[material]]
+name = "gas"
+density = 1.0
+eos = { type = "ideal-gas", gamma = 1.6666666666666667 }
+
+[[body]]
+material = "gas"
+shape = { type = "box", min = [-0.5, -0.5, -0.5], max = [0.5, 0.5, 0.5] }
+spacing = %.17g
+internal_energy = 1e-6
+
+[[energy_deposit]]
+center = [0.0, 0.0, 0.0]
+radius = %.17g
+energy = 1.0
+)",
+                n, steps, kernel.c_str(), eta, dx, 2.0 * dx);
+  return buf;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  CLI::App app{"shard-bench: phase timings of the 3D Sedov problem", "shard-bench"};
+  int n = 50, steps = 20;
+  double eta = 1.3;
+  std::string kernel = "cubic-spline";
+  app.add_option("-n,--lattice", n, "particles per side")->check(CLI::Range(4, 400));
+  app.add_option("-s,--steps", steps, "steps")->check(CLI::Range(1, 100000));
+  app.add_option("-k,--kernel", kernel, "kernel");
+  app.add_option("--h-over-dx", eta, "h over dx");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    MPI_Finalize();
+    return code;
+  }
+  int code = 0;
+  try {
+    auto cfg = shard::config::parse_deck(sedov_deck(n, steps, kernel, eta), "shard-bench.toml");
+    shard::app::RunOptions opt;
+    opt.write_output = false;
+    opt.progress = false;
+    shard::app::Simulation sim(std::move(cfg), MPI_COMM_WORLD, opt);
+    const auto s = sim.run();
+    if (rank == 0) {
+      const auto& p = s.phases;
+      const double np = static_cast<double>(sim.store().n_real());
+      double nb = 0;
+      for (std::size_t i = 0; i < sim.store().n_real(); ++i) nb += sim.store().neighbours[i];
+      std::printf("shard-bench: 3D Sedov %d^3 = %.0f particles, %lld steps, %d rank(s), %s, "
+                  "h/dx %.2f, mean neighbours %.1f\n",
+                  n, np, static_cast<long long>(s.steps), size, kernel.c_str(), eta, nb / np);
+      std::printf("  wall %.3f s, %.4e particle-steps/s, %.4e particle-steps/s/core\n",
+                  s.wall_seconds, s.particle_steps_per_second, s.particle_steps_per_second / size);
+      const double tot = p.total();
+      auto line = [&](const char* name, double v) {
+        std::printf("  %-14s %8.3f s  %5.1f%%  %.3f us/particle-step\n", name, v,
+                    tot > 0 ? 100 * v / tot : 0.0, 1e6 * v / (np * s.steps) * size);
+      };
+      line("neighbours", p.neighbours);
+      line("density", p.density);
+      line("eos", p.eos);
+      line("forces", p.forces);
+      line("update", p.update);
+      line("communication", p.communication);
+      line("io", 0.0);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shard-bench: %s\n", e.what());
+    code = 1;
+  }
+  MPI_Finalize();
+  return code;
+}

@@ -1,0 +1,240 @@
+#include "shard/app/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "shard/integrate/state_check.hpp"
+#include "shard/io/hdf5_dump.hpp"
+#include "shard/io/history.hpp"
+#include "shard/io/xdmf.hpp"
+#include "shard/setup/problem_setup.hpp"
+#include "shard/version.hpp"
+
+namespace shard::app {
+
+namespace fs = std::filesystem;
+
+struct Simulation::Output {
+  std::string dir, basename;
+  std::unique_ptr<io::HistoryWriter> history;
+  std::unique_ptr<io::XdmfSeries> xdmf;
+  std::vector<std::string> fields;
+  int dumps = 0;
+};
+
+namespace {
+
+const std::vector<std::string> default_fields = {"x", "v", "rho", "p", "u", "h", "m", "cs"};
+
+std::string basename_of(const config::Config& cfg) {
+  if (!cfg.output.basename.empty()) return cfg.output.basename;
+  const std::string stem = fs::path(cfg.deck_path).stem().string();
+  return stem.empty() ? "shard" : stem;
+}
+
+// The output directory must not hold an earlier run unless the user says so.
+void prepare_output_dir(const std::string& dir, const std::string& base, bool force,
+                        const parallel::Domain& dom) {
+  std::string problem;
+  if (dom.is_root()) {
+    std::error_code ec;
+    const fs::path p(dir);
+    if (fs::exists(p / (base + ".xdmf")) || fs::exists(p / "history.csv")) {
+      if (!force)
+        problem = "output directory '" + dir + "' holds an earlier run; use --force to overwrite";
+    }
+    if (problem.empty()) {
+      fs::create_directories(p, ec);
+      if (ec) problem = "cannot create output directory '" + dir + "': " + ec.message();
+    }
+  }
+  int bad = problem.empty() ? 0 : 1;
+  MPI_Bcast(&bad, 1, MPI_INT, 0, dom.comm());
+  if (bad) {
+    if (!dom.is_root()) problem = "output directory problem (see rank 0)";
+    throw InputError(problem);
+  }
+}
+
+std::string format_seconds(double s) {
+  char buf[32];
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.1fs", s);
+  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
+  return buf;
+}
+
+} // namespace
+
+Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
+    : cfg_(std::move(cfg)), options_(options), domain_(comm),
+      store_(config::dimension(cfg_.run.geometry)) {
+  setup::build_particles(cfg_, store_);
+  propagator_ = integrate::make_propagator(cfg_, store_, domain_);
+  if (options_.write_output) {
+    output_ = std::make_shared<Output>();
+    output_->dir = cfg_.output.dir;
+    output_->basename = basename_of(cfg_);
+    output_->fields = cfg_.output.fields.empty() ? default_fields : cfg_.output.fields;
+    if (std::find(output_->fields.begin(), output_->fields.end(), "x") == output_->fields.end())
+      output_->fields.insert(output_->fields.begin(), "x");
+    prepare_output_dir(output_->dir, output_->basename, options_.force, domain_);
+    output_->history = std::make_unique<io::HistoryWriter>(
+        comm, (fs::path(output_->dir) / "history.csv").string(), false);
+    output_->xdmf = std::make_unique<io::XdmfSeries>(
+        comm, (fs::path(output_->dir) / (output_->basename + ".xdmf")).string());
+  }
+}
+
+void Simulation::write_dump(double time, std::int64_t step) {
+  if (!output_) return;
+  const std::size_t first = domain_.first(), last = domain_.last();
+  const std::size_t n_local = last - first;
+  std::vector<io::FieldView> views;
+  std::vector<io::IntFieldView> ints;
+  for (const auto& name : output_->fields) {
+    if (name == "id") continue; // always written
+    if (name == "material") {
+      ints.push_back({"material", store_.material.data() + first});
+      continue;
+    }
+    const core::FieldInfo* f = store_.find(name);
+    if (!f) continue; // the deck schema allows only registered names
+    views.push_back({f->name, f->components, f->unit,
+                     f->data->data() + first * static_cast<std::size_t>(f->components)});
+  }
+  io::DumpHeader header{time, step, store_.dim(), cfg_.run.title, cfg_.deck_text,
+                        std::string(shard::version_string) + " (" + shard::git_describe + ")"};
+  char name[64];
+  std::snprintf(name, sizeof name, "_%04d.h5", output_->dumps);
+  const std::string file = output_->basename + name;
+  const auto n_global = static_cast<std::int64_t>(store_.n_real());
+  io::write_dump(domain_.comm(), (fs::path(output_->dir) / file).string(), header, n_global,
+                 std::span<const std::int64_t>(store_.id.data() + first, n_local), views, ints);
+  output_->xdmf->add(io::xdmf_entry(file, header, n_global, views, ints));
+  ++output_->dumps;
+  (void)n_local;
+}
+
+RunSummary Simulation::run() {
+  RunSummary sum;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  double dt = propagator_->initialise();
+  if (cfg_.time.dt_initial > 0.0) dt = std::min(dt, cfg_.time.dt_initial);
+  sum.initial = analysis::totals(store_);
+  const double E0 = sum.initial.total();
+  const bool root = domain_.is_root() && options_.progress;
+
+  auto history_row = [&](std::int64_t step, double t, double dt_now) {
+    if (!output_) return;
+    const auto tot = analysis::totals(store_);
+    io::HistoryRow row;
+    row.step = step;
+    row.time = t;
+    row.dt = dt_now;
+    row.n_particles = static_cast<std::int64_t>(store_.n_real());
+    row.mass = tot.mass;
+    row.momentum = tot.momentum;
+    row.kinetic_energy = tot.kinetic;
+    row.internal_energy = tot.internal;
+    output_->history->write(row);
+  };
+
+  if (root)
+    std::cout << "shard " << shard::version_string << ": " << cfg_.run.title << "\n  "
+              << store_.n_real() << " particles, " << store_.dim() << "D, " << domain_.size()
+              << " rank(s), end time " << cfg_.run.end_time << " s\n";
+
+  double t = 0.0;
+  std::int64_t step = 0;
+  const double end = cfg_.run.end_time;
+  const double every = cfg_.output.every;
+  double next_dump = every > 0.0 ? every : end;
+  write_dump(t, step);
+  history_row(step, t, 0.0);
+  double last_progress_wall = 0.0;
+  std::int64_t last_progress_step = 0;
+  const double tiny = 1e-12 * end;
+
+  while (t < end - tiny && (cfg_.run.max_steps < 0 || step < cfg_.run.max_steps)) {
+    // Land exactly on dump times and on the end time.
+    const double target = std::min(next_dump, end);
+    if (t + dt > target - tiny) dt = target - t;
+    if (cfg_.time.dt_min > 0.0 && dt < cfg_.time.dt_min && target - t > cfg_.time.dt_min)
+      throw integrate::PhysicsFailure("time step " + std::to_string(dt) +
+                                      " s fell below dt_min at step " + std::to_string(step));
+    double dt_next;
+    try {
+      dt_next = propagator_->step(dt);
+    } catch (const integrate::PhysicsFailure& e) {
+      throw integrate::PhysicsFailure("step " + std::to_string(step + 1) + ", t = " +
+                                      std::to_string(t + dt) + " s: " + e.what());
+    }
+    t += dt;
+    ++step;
+    history_row(step, t, dt);
+    if (t >= next_dump - tiny) {
+      write_dump(t, step);
+      while (next_dump <= t + tiny) next_dump += every > 0.0 ? every : end;
+    }
+    const double w = wall();
+    if (root && (step - last_progress_step >= cfg_.output.progress_every ||
+                 w - last_progress_wall >= cfg_.output.progress_seconds)) {
+      const auto tot = analysis::totals(store_);
+      const double left = t > 0 ? w * (end - t) / t : 0.0;
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "step %7lld  t %.4e s  dt %.3e s  N %zu  wall %s  left ~%s  dE/E %.2e\n",
+                    static_cast<long long>(step), t, dt, store_.n_real(), format_seconds(w).c_str(),
+                    format_seconds(left).c_str(), E0 != 0.0 ? (tot.total() - E0) / std::abs(E0) : 0.0);
+      std::cout << line << std::flush;
+      last_progress_wall = w;
+      last_progress_step = step;
+    }
+    dt = dt_next;
+  }
+  if (output_ && output_->dumps > 0 && output_->xdmf->dumps().back().step != step)
+    write_dump(t, step);
+
+  sum.steps = step;
+  sum.time = t;
+  sum.wall_seconds = wall();
+  sum.final = analysis::totals(store_);
+  sum.energy_error = E0 != 0.0 ? std::abs(sum.final.total() - E0) / std::abs(E0) : 0.0;
+  double dp = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double diff = sum.final.momentum[static_cast<std::size_t>(d)] -
+                        sum.initial.momentum[static_cast<std::size_t>(d)];
+    dp += diff * diff;
+  }
+  const double pscale = std::max(sum.initial.momentum_scale, sum.final.momentum_scale);
+  sum.momentum_error = pscale > 0 ? std::sqrt(dp) / pscale : 0.0;
+  sum.phases = propagator_->times();
+  sum.dumps = output_ ? output_->dumps : 0;
+  sum.particle_steps_per_second =
+      sum.wall_seconds > 0 ? static_cast<double>(store_.n_real()) * static_cast<double>(step) /
+                                 sum.wall_seconds
+                           : 0.0;
+  if (root) {
+    const auto& ph = sum.phases;
+    std::printf("done: %lld steps to t = %.6e s in %s (%.3e particle-steps/s on %d rank(s))\n"
+                "  energy error %.3e, momentum error %.3e, %d dump(s) in %s\n"
+                "  phases (rank 0): neighbours %.2fs, density %.2fs, eos %.2fs, forces %.2fs, "
+                "update %.2fs, communication %.2fs\n",
+                static_cast<long long>(step), t, format_seconds(sum.wall_seconds).c_str(),
+                sum.particle_steps_per_second, domain_.size(), sum.energy_error,
+                sum.momentum_error, sum.dumps, output_ ? output_->dir.c_str() : "-",
+                ph.neighbours, ph.density, ph.eos, ph.forces, ph.update, ph.communication);
+    std::fflush(stdout);
+  }
+  return sum;
+}
+
+} // namespace shard::app

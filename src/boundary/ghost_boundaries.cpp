@@ -1,0 +1,127 @@
+#include "shard/boundary/ghost_boundaries.hpp"
+
+namespace shard::boundary {
+
+GhostBoundaries::GhostBoundaries(const std::vector<config::Boundary>& boundaries, int dim)
+    : dim_(dim) {
+  for (const auto& b : boundaries) {
+    Image im{};
+    im.type = b.type;
+    if (b.type == config::BoundaryType::reflecting) {
+      im.offset = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        im.n[d] = d < dim ? b.normal[static_cast<std::size_t>(d)] : 0.0;
+        im.offset += im.n[d] * (d < dim ? b.point[static_cast<std::size_t>(d)] : 0.0);
+      }
+    } else {
+      im.axis = b.axis;
+      im.lo = b.min;
+      im.hi = b.max;
+    }
+    planes_.push_back(im);
+  }
+}
+
+void GhostBoundaries::transform_point(const Image& b, int side, const double* in,
+                                      double* out) const {
+  if (b.type == config::BoundaryType::reflecting) {
+    double dist = -b.offset;
+    for (int d = 0; d < dim_; ++d) dist += b.n[d] * in[d];
+    for (int d = 0; d < dim_; ++d) out[d] = in[d] - 2.0 * dist * b.n[d];
+  } else {
+    for (int d = 0; d < dim_; ++d) out[d] = in[d];
+    out[b.axis] += side * (b.hi - b.lo);
+  }
+}
+
+void GhostBoundaries::transform_vector(const Image& b, const double* in, double* out) const {
+  if (b.type == config::BoundaryType::reflecting) {
+    double vn = 0.0;
+    for (int d = 0; d < dim_; ++d) vn += b.n[d] * in[d];
+    for (int d = 0; d < dim_; ++d) out[d] = in[d] - 2.0 * vn * b.n[d];
+  } else {
+    for (int d = 0; d < dim_; ++d) out[d] = in[d];
+  }
+}
+
+void GhostBoundaries::generate(core::ParticleStore& s, double reach) {
+  s.resize_ghosts(0);
+  source_.clear();
+  boundary_.clear();
+  side_.clear();
+  const auto D = static_cast<std::size_t>(dim_);
+  for (std::size_t b = 0; b < planes_.size(); ++b) {
+    const Image& im = planes_[b];
+    const std::size_t n_now = s.size(); // real + ghosts of earlier boundaries
+    for (std::size_t i = 0; i < n_now; ++i) {
+      const double* xi = &s.x[i * D];
+      if (im.type == config::BoundaryType::reflecting) {
+        double dist = -im.offset;
+        for (std::size_t d = 0; d < D; ++d) dist += im.n[d] * xi[d];
+        if (dist < reach) {
+          source_.push_back(i);
+          boundary_.push_back(static_cast<int>(b));
+          side_.push_back(0);
+        }
+      } else {
+        const double xa = xi[im.axis];
+        if (xa - im.lo < reach) {
+          source_.push_back(i);
+          boundary_.push_back(static_cast<int>(b));
+          side_.push_back(+1);
+        }
+        if (im.hi - xa < reach) {
+          source_.push_back(i);
+          boundary_.push_back(static_cast<int>(b));
+          side_.push_back(-1);
+        }
+      }
+    }
+    // Materialise this boundary's ghosts now so that the next boundary images them too.
+    const std::size_t n_ghost_before = n_now - s.n_real();
+    s.resize_ghosts(source_.size());
+    for (std::size_t k = n_ghost_before; k < source_.size(); ++k) {
+      const std::size_t g = s.n_real() + k;
+      const std::size_t src = source_[k];
+      s.id[g] = s.id[src];
+      s.material[g] = s.material[src];
+      for (const auto& f : s.fields()) {
+        auto& data = *f.data;
+        const auto nc = static_cast<std::size_t>(f.components);
+        for (std::size_t c = 0; c < nc; ++c) data[g * nc + c] = data[src * nc + c];
+      }
+      transform_point(im, side_[k], &s.x[src * D], &s.x[g * D]);
+      transform_vector(im, &s.v[src * D], &s.v[g * D]);
+      transform_vector(im, &s.v_half[src * D], &s.v_half[g * D]);
+      transform_vector(im, &s.a[src * D], &s.a[g * D]);
+    }
+  }
+}
+
+void GhostBoundaries::refresh(core::ParticleStore& s,
+                              const std::vector<std::vector<double>*>& scalars,
+                              const std::vector<std::vector<double>*>& vectors) const {
+  const auto D = static_cast<std::size_t>(dim_);
+  for (std::size_t k = 0; k < source_.size(); ++k) {
+    const std::size_t g = s.n_real() + k;
+    const std::size_t src = source_[k];
+    for (auto* f : scalars) (*f)[g] = (*f)[src];
+    const Image& im = planes_[static_cast<std::size_t>(boundary_[k])];
+    for (auto* f : vectors) transform_vector(im, &(*f)[src * D], &(*f)[g * D]);
+  }
+}
+
+void GhostBoundaries::wrap_periodic(core::ParticleStore& s) const {
+  const auto D = static_cast<std::size_t>(dim_);
+  for (const Image& im : planes_) {
+    if (im.type != config::BoundaryType::periodic) continue;
+    const double L = im.hi - im.lo;
+    for (std::size_t i = 0; i < s.n_real(); ++i) {
+      double& xa = s.x[i * D + static_cast<std::size_t>(im.axis)];
+      if (xa < im.lo) xa += L;
+      else if (xa >= im.hi) xa -= L;
+    }
+  }
+}
+
+} // namespace shard::boundary

@@ -1,0 +1,683 @@
+// The deck schema: which sections and keys exist, their types, defaults and allowed ranges.
+// docs/deck-reference.md documents the same schema for users; keep the two in step.
+#include "shard/config/deck.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "deck_reader.hpp"
+
+namespace shard::config {
+
+namespace {
+
+using detail::at_least;
+using detail::DeckContext;
+using detail::greater_than;
+using detail::interval;
+using detail::join_quoted;
+using detail::nearest;
+using detail::position_of;
+using detail::toml_string;
+using detail::Range;
+using detail::TableReader;
+using detail::type_name;
+
+constexpr auto open_end = Range::End::open;
+constexpr auto closed_end = Range::End::closed;
+
+std::string one_line(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out;
+}
+
+std::string format_what(const std::string& path, SourcePosition where,
+                        const std::string& message) {
+  if (where.line <= 0) {
+    return one_line(path + ": " + message);
+  }
+  return one_line(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                  ": " + message);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Top level
+
+constexpr std::array<std::string_view, 8> top_level_keys{
+    "run", "sph", "time", "output", "material", "body", "energy_deposit", "boundary"};
+
+bool is_array_section(std::string_view name) {
+  return name == "material" || name == "body" || name == "energy_deposit" || name == "boundary";
+}
+
+std::string header_of(std::string_view name, bool array) {
+  return array ? "[[" + std::string(name) + "]]" : "[" + std::string(name) + "]";
+}
+
+void check_top_level_keys(const DeckContext& deck, const toml::table& root) {
+  std::vector<std::pair<const toml::key*, const toml::node*>> entries;
+  for (const auto& [key, value] : root) {
+    entries.emplace_back(&key, &value);
+  }
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const auto& pa = a.first->source().begin;
+    const auto& pb = b.first->source().begin;
+    return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+  });
+  for (const auto& [key, value] : entries) {
+    const std::string_view name = key->str();
+    if (std::find(top_level_keys.begin(), top_level_keys.end(), name) != top_level_keys.end()) {
+      continue;
+    }
+    std::string message;
+    if (value->is_table()) {
+      message = "unknown table [" + std::string(name) + "]";
+    } else if (value->is_array_of_tables()) {
+      message = "unknown table [[" + std::string(name) + "]]";
+    } else {
+      message = "unknown top-level key '" + std::string(name) + "'";
+    }
+    if (const auto suggestion = nearest(name, top_level_keys)) {
+      message += "; did you mean " + header_of(*suggestion, is_array_section(*suggestion)) + "?";
+    } else {
+      message += "; a deck has the tables [run], [sph], [time], [output], [[material]], "
+                 "[[body]], [[energy_deposit]] and [[boundary]]";
+    }
+    deck.fail(key->source(), message);
+  }
+}
+
+// A single-table section ([run], [sph], ...): absent is allowed unless `required`.
+std::optional<TableReader> section(const DeckContext& deck, const toml::table& root,
+                                   std::string_view name, bool required) {
+  const toml::node* node = root.get(name);
+  const std::string header = header_of(name, false);
+  if (node == nullptr) {
+    if (required) {
+      deck.fail(SourcePosition{1, 1}, "missing required table " + header);
+    }
+    return std::nullopt;
+  }
+  const auto* table = node->as_table();
+  if (table == nullptr) {
+    std::string message = "'" + std::string(name) + "' must be a table " + header + ", got " +
+                          std::string(type_name(*node));
+    if (node->is_array_of_tables()) {
+      message += " (write " + header + ", not [" + header + "])";
+    }
+    deck.fail(node->source(), message);
+  }
+  return TableReader(deck, *table, header);
+}
+
+// An array-of-tables section ([[material]], ...).
+std::vector<TableReader> array_section(const DeckContext& deck, const toml::table& root,
+                                       std::string_view name, bool required) {
+  const toml::node* node = root.get(name);
+  const std::string header = header_of(name, true);
+  std::vector<TableReader> out;
+  if (node == nullptr) {
+    if (required) {
+      deck.fail(SourcePosition{1, 1}, "missing required table " + header + " (at least one)");
+    }
+    return out;
+  }
+  const auto* array = node->as_array();
+  if (array == nullptr) {
+    std::string message = "'" + std::string(name) + "' must be an array of tables " + header +
+                          ", got " + std::string(type_name(*node));
+    if (node->is_table()) {
+      message += " (write " + header + ", not [" + std::string(name) + "])";
+    }
+    deck.fail(node->source(), message);
+  }
+  if (array->empty() && required) {
+    deck.fail(node->source(), "at least one " + header + " is required");
+  }
+  for (const auto& element : *array) {
+    const auto* table = element.as_table();
+    if (table == nullptr) {
+      deck.fail(element.source(), "every element of '" + std::string(name) +
+                                      "' must be a table " + header + ", got " +
+                                      std::string(type_name(element)));
+    }
+    out.emplace_back(deck, *table, header);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [run]
+
+void read_run(DeckContext& deck, const TableReader& t, RunSection& run) {
+  t.allow_only({"title", "geometry", "end_time", "max_steps", "seed"});
+  run.title = t.required_string("title");
+
+  if (const toml::node* g = t.find("geometry"); g != nullptr && g->is_string() &&
+                                                g->as_string()->get() == "2d-cylindrical") {
+    t.fail(*g, "geometry \"2d-cylindrical\" (axisymmetric) in [run] is not supported by this "
+               "version of Shard; use \"1d\", \"2d\" or \"3d\"");
+  }
+  run.geometry = t.choice<Geometry>("geometry", {{"1d", Geometry::one_d},
+                                                 {"2d", Geometry::two_d},
+                                                 {"3d", Geometry::three_d}})
+                     .value_or(run.geometry);
+  const int dim = dimension(run.geometry);
+  deck.set_geometry(std::to_string(dim) + "d", dim);
+
+  run.end_time = t.required_number("end_time", greater_than(0.0));
+  run.max_steps = t.integer("max_steps", at_least(1)).value_or(run.max_steps);
+  if (const auto seed = t.integer("seed", at_least(0))) {
+    run.seed = static_cast<std::uint64_t>(*seed);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// [sph]
+
+void read_sph(const TableReader& t, SphSection& sph) {
+  t.allow_only({"kernel", "h_over_dx", "density", "artificial_viscosity", "xsph"});
+  sph.kernel = t.choice<KernelType>("kernel", {{"cubic-spline", KernelType::cubic_spline},
+                                               {"wendland-c2", KernelType::wendland_c2},
+                                               {"wendland-c4", KernelType::wendland_c4}})
+                   .value_or(sph.kernel);
+  sph.h_over_dx =
+      t.number_or("h_over_dx", sph.h_over_dx, interval(0.8, closed_end, 3.0, closed_end));
+  sph.density = t.choice<DensityMethod>("density", {{"summation", DensityMethod::summation},
+                                                    {"continuity", DensityMethod::continuity}})
+                    .value_or(sph.density);
+  if (const auto av = t.subtable("artificial_viscosity")) {
+    av->allow_only({"alpha", "beta", "balsara", "epsilon"});
+    auto& v = sph.viscosity;
+    v.alpha = av->number_or("alpha", v.alpha, at_least(0.0));
+    v.beta = av->number_or("beta", v.beta, at_least(0.0));
+    v.balsara = av->boolean("balsara").value_or(v.balsara);
+    v.epsilon = av->number_or("epsilon", v.epsilon, greater_than(0.0));
+  }
+  sph.xsph = t.number_or("xsph", sph.xsph, interval(0.0, closed_end, 1.0, closed_end));
+}
+
+// ---------------------------------------------------------------------------------------------
+// [time]
+
+void read_time(const TableReader& t, const RunSection& run, TimeSection& time) {
+  t.allow_only({"cfl", "force_factor", "max_growth", "dt_initial", "dt_min"});
+  time.cfl = t.number_or("cfl", time.cfl, interval(0.0, open_end, 1.0, open_end));
+  time.force_factor =
+      t.number_or("force_factor", time.force_factor, interval(0.0, open_end, 1.0, closed_end));
+  time.max_growth =
+      t.number_or("max_growth", time.max_growth, interval(1.0, closed_end, 2.0, closed_end));
+  time.dt_initial = t.number_or("dt_initial", time.dt_initial, at_least(0.0));
+  time.dt_min = t.number_or("dt_min", time.dt_min, at_least(0.0));
+  if (time.dt_initial > run.end_time) {
+    t.fail(*t.find("dt_initial"), "key 'dt_initial' in [time] must not exceed [run] end_time = " +
+                                      detail::format_number(run.end_time) + ", got " +
+                                      detail::format_number(time.dt_initial));
+  }
+  if (time.dt_initial > 0.0 && time.dt_min > time.dt_initial) {
+    t.fail(*t.find("dt_min"), "key 'dt_min' in [time] must not exceed dt_initial = " +
+                                  detail::format_number(time.dt_initial) + ", got " +
+                                  detail::format_number(time.dt_min));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// [output]
+
+constexpr std::array<std::string_view, 14> output_field_names{
+    "x", "v", "rho", "p", "u", "h", "m", "cs", "id", "material", "neighbours", "a", "du_dt",
+    "drho_dt"};
+
+std::string default_basename(const std::string& deck_path) {
+  std::string stem = std::filesystem::path(deck_path).stem().string();
+  return stem.empty() ? std::string("shard") : stem;
+}
+
+void read_output(const TableReader& t, const std::string& deck_path, OutputSection& out) {
+  t.allow_only({"dir", "basename", "every", "fields", "progress_every", "progress_seconds"});
+  out.dir = t.string("dir").value_or(out.dir);
+  if (const auto basename = t.string("basename")) {
+    if (basename->find('/') != std::string::npos) {
+      t.fail(*t.find("basename"),
+             "key 'basename' in [output] must be a file name without '/', got " +
+                 toml_string(*basename) + " (use 'dir' for the directory)");
+    }
+    out.basename = *basename;
+  } else {
+    out.basename = default_basename(deck_path);
+  }
+  out.every = t.number_or("every", out.every, at_least(0.0));
+
+  if (const toml::node* fields = t.find("fields")) {
+    const auto* array = fields->as_array();
+    if (array == nullptr) {
+      t.fail(*fields,
+             "key 'fields' in [output] must be an array of strings, got " +
+                 std::string(type_name(*fields)));
+    }
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const auto* s = element.as_string();
+      if (s == nullptr) {
+        t.fail(element, "element " + std::to_string(i + 1) +
+                            " of key 'fields' in [output] must be a string, got " +
+                            std::string(type_name(element)));
+      }
+      const std::string_view name = s->get();
+      if (std::find(output_field_names.begin(), output_field_names.end(), name) ==
+          output_field_names.end()) {
+        std::string message = "unknown output field " + toml_string(name) + " in key 'fields' of [output]";
+        if (const auto suggestion = nearest(name, output_field_names)) {
+          message += "; did you mean \"" + std::string(*suggestion) + "\"?";
+        } else {
+          message += "; known fields: " + join_quoted(output_field_names, '"');
+        }
+        t.fail(element, message);
+      }
+      if (std::find(names.begin(), names.end(), name) != names.end()) {
+        t.fail(element, "output field " + toml_string(name) + " is listed twice in key 'fields' of [output]");
+      }
+      names.emplace_back(name);
+    }
+    // "x" and "id" are always written; make the list say so.
+    for (const std::string_view always : {"id", "x"}) {
+      if (!names.empty() && std::find(names.begin(), names.end(), always) == names.end()) {
+        names.emplace(names.begin(), always);
+      }
+    }
+    out.fields = std::move(names);
+  }
+  out.progress_every = t.integer("progress_every", at_least(1)).value_or(out.progress_every);
+  out.progress_seconds =
+      t.number_or("progress_seconds", out.progress_seconds, greater_than(0.0));
+}
+
+// ---------------------------------------------------------------------------------------------
+// [[material]]
+
+EosParameters read_eos(const TableReader& eos) {
+  if (!eos.has("type")) {
+    eos.allow_only({"type", "gamma"});
+    eos.fail_missing("type");
+  }
+  EosParameters p;
+  p.type = *eos.choice<EosType>("type", {{"ideal-gas", EosType::ideal_gas}});
+  switch (p.type) {
+  case EosType::ideal_gas:
+    eos.allow_only({"type", "gamma"});
+    p.gamma = eos.number_or("gamma", p.gamma, greater_than(1.0));
+    break;
+  }
+  return p;
+}
+
+std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
+  std::vector<Material> materials;
+  for (const auto& t : tables) {
+    t.allow_only({"name", "density", "eos"});
+    Material m;
+    m.where = t.where();
+    m.name = t.required_string("name");
+    for (const auto& other : materials) {
+      if (other.name == m.name) {
+        t.fail(*t.find("name"), "duplicate material name " + toml_string(m.name) +
+                                    " in [[material]] (first defined at line " +
+                                    std::to_string(other.where.line) + ")");
+      }
+    }
+    m.density = t.required_number("density", greater_than(0.0));
+    m.eos = read_eos(t.required_subtable("eos"));
+    materials.push_back(std::move(m));
+  }
+  return materials;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [[body]] shapes
+
+struct ShapeSpec {
+  std::string_view name;
+  ShapeType type;
+  int dim;
+  std::vector<std::string_view> keys;
+};
+
+const std::array<ShapeSpec, 8>& shape_specs() {
+  static const std::array<ShapeSpec, 8> specs{{
+      {"segment", ShapeType::segment, 1, {"type", "min", "max"}},
+      {"rectangle", ShapeType::rectangle, 2, {"type", "min", "max"}},
+      {"disk", ShapeType::disk, 2, {"type", "center", "radius"}},
+      {"annulus", ShapeType::annulus, 2, {"type", "center", "inner_radius", "radius"}},
+      {"box", ShapeType::box, 3, {"type", "min", "max"}},
+      {"sphere", ShapeType::sphere, 3, {"type", "center", "radius"}},
+      {"cylinder", ShapeType::cylinder, 3, {"type", "center", "axis", "radius", "length"}},
+      {"plate", ShapeType::plate, 3, {"type", "center", "axis", "thickness", "width"}},
+  }};
+  return specs;
+}
+
+std::vector<std::string_view> shape_names(int dim) {
+  std::vector<std::string_view> names;
+  for (const auto& spec : shape_specs()) {
+    if (dim == 0 || spec.dim == dim) {
+      names.push_back(spec.name);
+    }
+  }
+  return names;
+}
+
+void read_corners(const TableReader& t, Shape& shape) {
+  shape.min = t.required_position("min");
+  shape.max = t.required_position("max");
+  constexpr std::array<char, 3> axis_names{'x', 'y', 'z'};
+  for (int i = 0; i < t.deck().dim(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!(shape.min[k] < shape.max[k])) {
+      t.fail(*t.find("max"), t.key_in("max") + " must exceed 'min' in every component, but along " +
+                                 axis_names[k] + " min = " + detail::format_number(shape.min[k]) +
+                                 " and max = " + detail::format_number(shape.max[k]));
+    }
+  }
+}
+
+Shape read_shape(const TableReader& t) {
+  const toml::node* type_node = t.find("type");
+  if (type_node == nullptr) {
+    std::vector<std::string_view> all_keys;
+    for (const auto& spec : shape_specs()) {
+      for (const auto key : spec.keys) {
+        if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
+          all_keys.push_back(key);
+        }
+      }
+    }
+    t.allow_only(all_keys);
+    t.fail_missing("type");
+  }
+  const int dim = t.deck().dim();
+  const auto allowed = shape_names(dim);
+  const std::string geometry = t.deck().geometry_name();
+  const auto* type_string = type_node->as_string();
+  if (type_string == nullptr) {
+    t.fail(*type_node, t.key_in("type") + " must be a string, one of " +
+                           join_quoted(allowed, '"') + ", got " +
+                           std::string(type_name(*type_node)));
+  }
+  const std::string_view type = type_string->get();
+  const ShapeSpec* spec = nullptr;
+  for (const auto& s : shape_specs()) {
+    if (s.name == type) {
+      spec = &s;
+    }
+  }
+  if (spec == nullptr) {
+    std::string message = t.key_in("type") + " must be one of " + join_quoted(allowed, '"') +
+                          " in " + geometry + ", got " + toml_string(type);
+    if (const auto suggestion = nearest(type, shape_names(0))) {
+      message += "; did you mean \"" + std::string(*suggestion) + "\"?";
+    }
+    t.fail(*type_node, message);
+  }
+  if (spec->dim != dim) {
+    t.fail(*type_node, "shape type " + toml_string(type) + " in " + t.name() +
+                           " is not available in " + geometry + " (it is a " +
+                           std::to_string(spec->dim) + "d shape); the " + geometry +
+                           " shape types are " + join_quoted(allowed, '"'));
+  }
+  t.allow_only(spec->keys);
+
+  Shape shape;
+  shape.type = spec->type;
+  switch (spec->type) {
+  case ShapeType::segment:
+  case ShapeType::rectangle:
+  case ShapeType::box:
+    read_corners(t, shape);
+    break;
+  case ShapeType::disk:
+  case ShapeType::sphere:
+    shape.center = t.required_position("center");
+    shape.radius = t.required_number("radius", greater_than(0.0));
+    break;
+  case ShapeType::annulus:
+    shape.center = t.required_position("center");
+    shape.inner_radius = t.required_number("inner_radius", at_least(0.0));
+    shape.radius = t.required_number("radius", greater_than(0.0));
+    if (!(shape.inner_radius < shape.radius)) {
+      t.fail(*t.find("inner_radius"),
+             "key 'inner_radius' in " + t.name() + " must be less than radius = " +
+                 detail::format_number(shape.radius) + ", got " +
+                 detail::format_number(shape.inner_radius));
+    }
+    break;
+  case ShapeType::cylinder:
+    shape.center = t.required_position("center");
+    shape.axis = t.direction("axis").value_or(shape.axis);
+    shape.radius = t.required_number("radius", greater_than(0.0));
+    shape.length = t.required_number("length", greater_than(0.0));
+    break;
+  case ShapeType::plate: {
+    shape.center = t.required_position("center");
+    shape.axis = t.direction("axis").value_or(shape.axis);
+    shape.thickness = t.required_number("thickness", greater_than(0.0));
+    t.require("width");
+    const Vec3 width = *t.vector("width", 2, false);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!(width[i] > 0.0)) {
+        t.fail(*t.find("width")->as_array()->get(i),
+               "component " + std::to_string(i + 1) + " of key 'width' in " + t.name() +
+                   " must be > 0, got " + detail::format_number(width[i]));
+      }
+    }
+    shape.width = {width[0], width[1]};
+    break;
+  }
+  }
+  return shape;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [[body]]
+
+std::vector<Body> read_bodies(const std::vector<TableReader>& tables,
+                              const std::vector<Material>& materials) {
+  std::vector<Body> bodies;
+  for (const auto& t : tables) {
+    t.allow_only({"material", "shape", "spacing", "lattice", "velocity", "radial_velocity",
+                  "internal_energy", "density", "jitter"});
+    Body b;
+    b.where = t.where();
+    b.material = t.required_string("material");
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+      if (materials[i].name == b.material) {
+        b.material_index = static_cast<int>(i);
+      }
+    }
+    if (b.material_index < 0) {
+      std::vector<std::string_view> names;
+      for (const auto& m : materials) {
+        names.push_back(m.name);
+      }
+      std::string message = "key 'material' in [[body]] names an undefined material " +
+                            toml_string(b.material) + " (defined: " + join_quoted(names, '"') + ")";
+      if (const auto suggestion = nearest(b.material, names)) {
+        message += "; did you mean \"" + std::string(*suggestion) + "\"?";
+      }
+      t.fail(*t.find("material"), message);
+    }
+    b.shape = read_shape(t.required_subtable("shape"));
+    b.spacing = t.required_number("spacing", greater_than(0.0));
+    b.lattice =
+        t.choice<Lattice>("lattice", {{"cubic", Lattice::cubic}, {"hcp", Lattice::hcp}})
+            .value_or(b.lattice);
+    if (b.lattice == Lattice::hcp && t.deck().dim() == 1) {
+      t.fail(*t.find("lattice"),
+             "key 'lattice' in [[body]]: \"hcp\" needs geometry \"2d\" or \"3d\"; use \"cubic\" "
+             "in 1d");
+    }
+    b.velocity = t.position("velocity").value_or(b.velocity);
+    if (const auto rv = t.subtable("radial_velocity")) {
+      if (t.has("velocity")) {
+        t.fail(*t.find("radial_velocity"),
+               "keys 'velocity' and 'radial_velocity' in [[body]] are mutually exclusive");
+      }
+      rv->allow_only({"center", "speed"});
+      RadialVelocity radial;
+      radial.center = rv->required_position("center");
+      radial.speed = rv->required_number("speed");
+      b.radial_velocity = radial;
+    }
+    b.internal_energy = t.number_or("internal_energy", b.internal_energy, at_least(0.0));
+    b.density = t.number("density", greater_than(0.0));
+    b.jitter = t.number_or("jitter", b.jitter, interval(0.0, closed_end, 0.5, open_end));
+    bodies.push_back(std::move(b));
+  }
+  return bodies;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [[energy_deposit]]
+
+std::vector<EnergyDeposit> read_deposits(const std::vector<TableReader>& tables) {
+  std::vector<EnergyDeposit> deposits;
+  for (const auto& t : tables) {
+    t.allow_only({"center", "radius", "energy"});
+    EnergyDeposit d;
+    d.center = t.required_position("center");
+    d.radius = t.number_or("radius", d.radius, at_least(0.0));
+    d.energy = t.required_number("energy", greater_than(0.0));
+    deposits.push_back(d);
+  }
+  return deposits;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [[boundary]]
+
+std::vector<Boundary> read_boundaries(const std::vector<TableReader>& tables) {
+  std::vector<Boundary> boundaries;
+  std::array<int, 3> periodic_line{0, 0, 0}; // line of the periodic boundary on each axis
+  for (const auto& t : tables) {
+    Boundary b;
+    b.where = t.where();
+    if (!t.has("type")) {
+      t.allow_only({"type", "point", "normal", "axis", "min", "max"});
+      t.fail_missing("type");
+    }
+    b.type = *t.choice<BoundaryType>(
+        "type", {{"reflecting", BoundaryType::reflecting}, {"periodic", BoundaryType::periodic}});
+    switch (b.type) {
+    case BoundaryType::reflecting:
+      t.allow_only({"type", "point", "normal"});
+      b.point = t.required_position("point");
+      t.require("normal");
+      b.normal = *t.direction("normal");
+      break;
+    case BoundaryType::periodic: {
+      t.allow_only({"type", "axis", "min", "max"});
+      t.require("axis");
+      const int dim = t.deck().dim();
+      b.axis = static_cast<int>(
+          *t.choice_index("axis", std::array<std::string_view, 3>{"x", "y", "z"}));
+      const toml::node& axis_node = *t.find("axis");
+      const std::string axis_name = axis_node.as_string()->get();
+      if (b.axis >= dim) {
+        t.fail(axis_node, "key 'axis' in [[boundary]] is " + toml_string(axis_name) +
+                              ", but geometry \"" + t.deck().geometry_name() + "\" has only " +
+                              (dim == 1 ? std::string("axis \"x\"") : "axes \"x\", \"y\""));
+      }
+      const auto k = static_cast<std::size_t>(b.axis);
+      if (periodic_line[k] > 0) {
+        t.fail(axis_node, "a periodic [[boundary]] on axis " + toml_string(axis_name) +
+                              " is already defined at line " + std::to_string(periodic_line[k]));
+      }
+      periodic_line[k] = b.where.line;
+      b.min = t.required_number("min");
+      b.max = t.required_number("max");
+      if (!(b.min < b.max)) {
+        t.fail(*t.find("max"), "key 'max' in [[boundary]] must be greater than min = " +
+                                   detail::format_number(b.min) + ", got " +
+                                   detail::format_number(b.max));
+      }
+      break;
+    }
+    }
+    boundaries.push_back(b);
+  }
+  return boundaries;
+}
+
+} // namespace
+
+DeckError::DeckError(const std::string& path, SourcePosition where, const std::string& message)
+    : std::runtime_error(format_what(path, where, message)), path_(path), where_(where),
+      message_(one_line(message)) {}
+
+Config parse_deck(std::string_view text, const std::string& path_for_messages) {
+  Config config;
+  config.deck_path = path_for_messages;
+  config.deck_text = std::string(text);
+
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(path_for_messages));
+  } catch (const toml::parse_error& e) {
+    throw DeckError(path_for_messages, position_of(e.source().begin),
+                    "TOML syntax error: " + std::string(e.description()));
+  }
+
+  DeckContext deck(path_for_messages);
+  check_top_level_keys(deck, root);
+
+  read_run(deck, *section(deck, root, "run", true), config.run);
+  if (const auto sph = section(deck, root, "sph", false)) {
+    read_sph(*sph, config.sph);
+  }
+  if (const auto time = section(deck, root, "time", false)) {
+    read_time(*time, config.run, config.time);
+  }
+  if (const auto output = section(deck, root, "output", false)) {
+    read_output(*output, path_for_messages, config.output);
+  } else {
+    config.output.basename = default_basename(path_for_messages);
+  }
+  config.materials = read_materials(array_section(deck, root, "material", true));
+  config.bodies = read_bodies(array_section(deck, root, "body", true), config.materials);
+  config.deposits = read_deposits(array_section(deck, root, "energy_deposit", false));
+  config.boundaries = read_boundaries(array_section(deck, root, "boundary", false));
+  return config;
+}
+
+Config load_deck(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw DeckError(path, SourcePosition{}, "cannot open: is a directory");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    throw DeckError(path, SourcePosition{},
+                    std::string("cannot open") + (err != 0 ? ": " + std::string(std::strerror(err))
+                                                           : std::string()));
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) {
+    throw DeckError(path, SourcePosition{}, "cannot open: read error");
+  }
+  return parse_deck(buffer.str(), path);
+}
+
+} // namespace shard::config

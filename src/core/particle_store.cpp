@@ -1,0 +1,67 @@
+#include "shard/core/particle_store.hpp"
+
+#include <stdexcept>
+
+namespace shard::core {
+
+ParticleStore::ParticleStore(int dim) : dim_(dim) {
+  if (dim < 1 || dim > 3) throw std::invalid_argument("ParticleStore: dimension must be 1, 2 or 3");
+  add("x", dim, "m", x);
+  add("v", dim, "m/s", v);
+  add("a", dim, "m/s^2", a);
+  add("m", 1, "kg", m);
+  add("rho", 1, "kg/m^3", rho);
+  add("u", 1, "J/kg", u);
+  add("p", 1, "Pa", p);
+  add("cs", 1, "m/s", cs);
+  add("h", 1, "m", h);
+  add("drho_dt", 1, "kg/m^3/s", drho_dt);
+  add("du_dt", 1, "W/kg", du_dt);
+  add("div_v", 1, "1/s", div_v);
+  add("curl_v", 1, "1/s", curl_v);
+  add("neighbours", 1, "1", neighbours);
+  add("xsph", dim, "m/s", xsph);
+  add("v_half", dim, "m/s", v_half);
+  add("u_half", 1, "J/kg", u_half);
+  add("rho_half", 1, "kg/m^3", rho_half);
+}
+
+void ParticleStore::add(const std::string& name, int components, const std::string& unit,
+                        std::vector<double>& data) {
+  registry_.push_back({name, components, unit, &data});
+}
+
+const FieldInfo* ParticleStore::find(const std::string& name) const {
+  for (const auto& f : registry_)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+void ParticleStore::resize_all(std::size_t n) {
+  id.resize(n);
+  material.resize(n);
+  for (auto& f : registry_) f.data->resize(n * static_cast<std::size_t>(f.components));
+  n_total_ = n;
+}
+
+void ParticleStore::resize_real(std::size_t n) {
+  n_real_ = n;
+  resize_all(n);
+}
+
+void ParticleStore::resize_ghosts(std::size_t n_ghost) { resize_all(n_real_ + n_ghost); }
+
+void ParticleStore::permute_real(const std::vector<std::size_t>& order) {
+  if (order.size() != n_real_) throw std::invalid_argument("permute_real: wrong permutation size");
+  resize_ghosts(0);
+  auto apply = [&](auto& vec, std::size_t nc) {
+    auto old = vec;
+    for (std::size_t k = 0; k < n_real_; ++k)
+      for (std::size_t c = 0; c < nc; ++c) vec[k * nc + c] = old[order[k] * nc + c];
+  };
+  apply(id, 1);
+  apply(material, 1);
+  for (auto& f : registry_) apply(*f.data, static_cast<std::size_t>(f.components));
+}
+
+} // namespace shard::core

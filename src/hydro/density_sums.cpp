@@ -1,0 +1,60 @@
+#include <cmath>
+
+#include "shard/hydro/sph_equations.hpp"
+#include "shard/kernel/for_each_kernel.hpp"
+#include "shard/kernel/kernel.hpp"
+
+namespace shard::hydro {
+
+template <int D, class Shape>
+void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool summation) {
+  using K = kernel::Kernel<Shape, D>;
+  const double* x = s.x.data();
+  const double* v = s.v.data();
+  const double* m = s.m.data();
+  const double* h = s.h.data();
+  for (std::size_t i = nl.first(); i < nl.last(); ++i) {
+    const double hi = h[i];
+    double rho = m[i] * K::w(0.0, hi);
+    double div = 0.0;
+    double curl[3] = {0.0, 0.0, 0.0};
+    for (const std::int32_t jj : nl.neighbours(i)) {
+      const auto j = static_cast<std::size_t>(jj);
+      double dx[D], dv[D];
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = x[i * D + d] - x[j * D + d];
+        dv[d] = v[i * D + d] - v[j * D + d];
+        r2 += dx[d] * dx[d];
+      }
+      const double r = std::sqrt(r2);
+      if (r >= K::support * hi) continue; // gather: only j inside i's own support
+      rho += m[j] * K::w(r, hi);
+      if (r == 0.0) continue;
+      const double g = m[j] * K::dw_dr(r, hi) / r; // grad_i W = g x_ij / m_j
+      double vdotx = 0.0;
+      for (int d = 0; d < D; ++d) vdotx += dv[d] * dx[d];
+      div -= g * vdotx;
+      if constexpr (D == 2) {
+        curl[2] += g * (dv[0] * dx[1] - dv[1] * dx[0]);
+      } else if constexpr (D == 3) {
+        curl[0] += g * (dv[1] * dx[2] - dv[2] * dx[1]);
+        curl[1] += g * (dv[2] * dx[0] - dv[0] * dx[2]);
+        curl[2] += g * (dv[0] * dx[1] - dv[1] * dx[0]);
+      }
+    }
+    if (summation) s.rho[i] = rho;
+    const double rho_i = s.rho[i];
+    s.div_v[i] = div / rho_i;
+    s.curl_v[i] = std::sqrt(curl[0] * curl[0] + curl[1] * curl[1] + curl[2] * curl[2]) / rho_i;
+    s.neighbours[i] = static_cast<double>(nl.neighbours(i).size());
+  }
+}
+
+#define SHARD_INSTANTIATE(D, SHAPE)                                                               \
+  template void density_sums<D, kernel::SHAPE<D>>(core::ParticleStore&,                           \
+                                                  const neighbour::CellList&, bool);
+SHARD_FOR_EACH_KERNEL(SHARD_INSTANTIATE)
+#undef SHARD_INSTANTIATE
+
+} // namespace shard::hydro

@@ -1,0 +1,182 @@
+#include "shard/integrate/propagator.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "shard/boundary/ghost_boundaries.hpp"
+#include "shard/hydro/sph_equations.hpp"
+#include "shard/integrate/state_check.hpp"
+#include "shard/integrate/time_step.hpp"
+#include "shard/kernel/kernel.hpp"
+#include "shard/neighbour/cell_list.hpp"
+#include "shard/neighbour/space_filling_curve.hpp"
+
+namespace shard::integrate {
+
+namespace {
+
+// Reorder along the space-filling curve every this many evaluations.
+constexpr int sort_interval = 10;
+
+class Timer {
+public:
+  explicit Timer(double& acc) : acc_(acc), t0_(MPI_Wtime()) {}
+  ~Timer() { acc_ += MPI_Wtime() - t0_; }
+  Timer(const Timer&) = delete;
+  Timer& operator=(const Timer&) = delete;
+
+private:
+  double& acc_;
+  double t0_;
+};
+
+template <int D, class Shape> class HydroPropagator final : public Propagator {
+public:
+  HydroPropagator(const config::Config& cfg, core::ParticleStore& s, parallel::Domain& dom)
+      : cfg_(cfg), s_(s), dom_(dom), ghosts_(cfg.boundaries, D) {
+    for (const auto& m : cfg.materials) eos_.push_back(material::make_equation_of_state(m.eos));
+    params_.viscosity = cfg.sph.viscosity;
+    params_.continuity = cfg.sph.density == config::DensityMethod::continuity;
+    params_.xsph = cfg.sph.xsph;
+    params_.cfl = cfg.time.cfl;
+  }
+
+  double initialise() override { return evaluate(); }
+
+  double step(double dt) override {
+    const std::size_t n = s_.n_real();
+    const double half = 0.5 * dt;
+    {
+      Timer t(times_.update);
+      for (std::size_t i = 0; i < n * D; ++i) s_.v_half[i] = s_.v[i] + half * s_.a[i];
+      for (std::size_t i = 0; i < n * D; ++i) s_.x[i] += dt * (s_.v_half[i] + s_.xsph[i]);
+      for (std::size_t i = 0; i < n * D; ++i) s_.v[i] = s_.v_half[i] + half * s_.a[i];
+      for (std::size_t i = 0; i < n; ++i) {
+        s_.u_half[i] = s_.u[i] + half * s_.du_dt[i];
+        s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
+      }
+      if (params_.continuity)
+        for (std::size_t i = 0; i < n; ++i) {
+          s_.rho_half[i] = s_.rho[i] + half * s_.drho_dt[i];
+          s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
+        }
+    }
+    const double dt_next = evaluate();
+    {
+      Timer t(times_.update);
+      for (std::size_t i = 0; i < n * D; ++i) s_.v[i] = s_.v_half[i] + half * s_.a[i];
+      for (std::size_t i = 0; i < n; ++i) s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
+      if (params_.continuity)
+        for (std::size_t i = 0; i < n; ++i) s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
+    }
+    equation_of_state();
+    check_state(s_);
+    return std::min(dt_next, cfg_.time.max_growth * dt);
+  }
+
+  const PhaseTimes& times() const override { return times_; }
+  std::size_t pair_count() const override { return nl_.total_pairs(); }
+
+private:
+  static constexpr double kappa = Shape::support;
+
+  void equation_of_state() {
+    Timer t(times_.eos);
+    for (std::size_t i = 0; i < s_.n_real(); ++i) {
+      const auto st = eos_[static_cast<std::size_t>(s_.material[i])]->evaluate(s_.rho[i], s_.u[i]);
+      s_.p[i] = st.p;
+      s_.cs[i] = st.cs;
+    }
+  }
+
+  // Rates at the current (predicted) state.
+  double evaluate() {
+    const std::size_t n = s_.n_real();
+    {
+      Timer t(times_.neighbours);
+      // Smoothing length from density: h = eta (m / rho)^(1/d).
+      for (std::size_t i = 0; i < n; ++i)
+        s_.h[i] = cfg_.sph.h_over_dx * std::pow(s_.m[i] / s_.rho[i], 1.0 / D);
+      ghosts_.wrap_periodic(s_);
+      if (evaluations_++ % sort_interval == 0)
+        s_.permute_real(neighbour::morton_order(D, s_.x.data(), n));
+      dom_.partition(n);
+      double hmax = 0.0;
+      for (std::size_t i = 0; i < n; ++i) hmax = std::max(hmax, s_.h[i]);
+      ghosts_.generate(s_, kappa * hmax);
+      nl_.build<D>(s_.x.data(), s_.h.data(), s_.size(), dom_.first(), dom_.last(), kappa);
+    }
+    {
+      Timer t(times_.density);
+      hydro::density_sums<D, Shape>(s_, nl_, !params_.continuity);
+    }
+    {
+      Timer t(times_.communication);
+      if (!params_.continuity) dom_.allgather(s_.rho, 1);
+      dom_.allgather(s_.div_v, 1);
+      dom_.allgather(s_.curl_v, 1);
+      dom_.allgather(s_.neighbours, 1);
+    }
+    equation_of_state();
+    check_state(s_);
+    ghosts_.refresh(s_, {&s_.rho, &s_.p, &s_.cs, &s_.div_v, &s_.curl_v, &s_.u}, {});
+    double dt_courant;
+    {
+      Timer t(times_.forces);
+      dt_courant = hydro::momentum_energy<D, Shape>(s_, nl_, params_);
+    }
+    {
+      Timer t(times_.communication);
+      dom_.allgather(s_.a, D);
+      dom_.allgather(s_.du_dt, 1);
+      if (params_.continuity) dom_.allgather(s_.drho_dt, 1);
+      if (params_.xsph > 0.0) dom_.allgather(s_.xsph, D);
+      dt_courant = dom_.min(dt_courant);
+    }
+    const double dt_force =
+        force_limited_dt(D, s_.a.data(), s_.h.data(), n, cfg_.time.force_factor);
+    return std::min(dt_courant, dt_force);
+  }
+
+  const config::Config& cfg_;
+  core::ParticleStore& s_;
+  parallel::Domain& dom_;
+  boundary::GhostBoundaries ghosts_;
+  std::vector<std::unique_ptr<material::EquationOfState>> eos_;
+  hydro::ForceParameters params_;
+  neighbour::CellList nl_;
+  PhaseTimes times_;
+  long evaluations_ = 0;
+};
+
+template <int D>
+std::unique_ptr<Propagator> make_for_dim(const config::Config& cfg, core::ParticleStore& s,
+                                         parallel::Domain& dom) {
+  switch (cfg.sph.kernel) {
+  case config::KernelType::cubic_spline:
+    return std::make_unique<HydroPropagator<D, kernel::CubicSpline<D>>>(cfg, s, dom);
+  case config::KernelType::wendland_c2:
+    return std::make_unique<HydroPropagator<D, kernel::WendlandC2<D>>>(cfg, s, dom);
+  case config::KernelType::wendland_c4:
+    return std::make_unique<HydroPropagator<D, kernel::WendlandC4<D>>>(cfg, s, dom);
+  }
+  return nullptr;
+}
+
+} // namespace
+
+std::unique_ptr<Propagator> make_propagator(const config::Config& cfg, core::ParticleStore& s,
+                                            parallel::Domain& domain) {
+  switch (config::dimension(cfg.run.geometry)) {
+  case 1:
+    return make_for_dim<1>(cfg, s, domain);
+  case 2:
+    return make_for_dim<2>(cfg, s, domain);
+  default:
+    return make_for_dim<3>(cfg, s, domain);
+  }
+}
+
+} // namespace shard::integrate

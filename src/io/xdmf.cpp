@@ -1,0 +1,202 @@
+#include "shard/io/xdmf.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+namespace shard::io {
+namespace {
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+    case '&':
+      out += "&amp;";
+      break;
+    case '<':
+      out += "&lt;";
+      break;
+    case '>':
+      out += "&gt;";
+      break;
+    case '"':
+      out += "&quot;";
+      break;
+    case '\'':
+      out += "&apos;";
+      break;
+    default:
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+std::string number_type(bool integer) {
+  return integer ? R"(NumberType="Int" Precision="4")" : R"(NumberType="Float" Precision="8")";
+}
+
+// Names of the per-component scalars of a field that is neither scalar, vector nor tensor.
+std::vector<std::string> component_names(const XdmfField& field, int dimension) {
+  static const char* axes[] = {"x", "y", "z"};
+  std::vector<std::string> names;
+  if (field.components == dimension) {
+    for (int c = 0; c < dimension; ++c) {
+      names.push_back(field.name + "_" + axes[c]);
+    }
+  } else if (field.components == dimension * dimension) {
+    for (int a = 0; a < dimension; ++a) {
+      for (int b = 0; b < dimension; ++b) {
+        names.push_back(field.name + "_" + axes[a] + axes[b]);
+      }
+    }
+  } else {
+    for (int c = 0; c < field.components; ++c) {
+      names.push_back(field.name + "_" + std::to_string(c));
+    }
+  }
+  return names;
+}
+
+void append_attribute(std::string& out, const XdmfDump& dump, const XdmfField& field) {
+  const std::string n = std::to_string(dump.n);
+  const std::string source = escaped(dump.file) + ":/" + escaped(field.name);
+  const std::string type = number_type(field.integer);
+  const char* kind = field.components == 1   ? "Scalar"
+                     : field.components == 3 ? "Vector"
+                     : field.components == 9 ? "Tensor"
+                                             : nullptr;
+  if (kind != nullptr) {
+    const std::string dims = field.components == 1 ? n : n + " " + std::to_string(field.components);
+    out += "        <Attribute Name=\"" + escaped(field.name) + "\" AttributeType=\"" + kind +
+           "\" Center=\"Node\">\n";
+    out += "          <DataItem Dimensions=\"" + dims + "\" " + type + " Format=\"HDF\">" + source +
+           "</DataItem>\n";
+    out += "        </Attribute>\n";
+    return;
+  }
+  const std::string columns = std::to_string(field.components);
+  const std::vector<std::string> names = component_names(field, dump.dimension);
+  for (int c = 0; c < field.components; ++c) {
+    out += "        <Attribute Name=\"" + escaped(names[static_cast<std::size_t>(c)]) +
+           "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    out += "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" + n + " 1\" " + type + ">\n";
+    out += "            <DataItem Dimensions=\"3 2\" NumberType=\"Int\" Format=\"XML\">0 " +
+           std::to_string(c) + " 1 1 " + n + " 1</DataItem>\n";
+    out += "            <DataItem Dimensions=\"" + n + " " + columns + "\" " + type +
+           " Format=\"HDF\">" + source + "</DataItem>\n";
+    out += "          </DataItem>\n";
+    out += "        </Attribute>\n";
+  }
+}
+
+void append_grid(std::string& out, const XdmfDump& dump) {
+  const std::string n = std::to_string(dump.n);
+  const std::string file = escaped(dump.file);
+  out += "      <Grid Name=\"step_" + std::to_string(dump.step) + "\" GridType=\"Uniform\">\n";
+  out += "        <Time Value=\"" + number(dump.time) + "\"/>\n";
+  out += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
+         "\" NodesPerElement=\"1\"/>\n";
+  out += "        <Geometry GeometryType=\"XYZ\">\n";
+  out += "          <DataItem Dimensions=\"" + n +
+         " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + file +
+         ":/coordinates</DataItem>\n";
+  out += "        </Geometry>\n";
+  out += "        <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+  out += "          <DataItem Dimensions=\"" + n +
+         "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" + file + ":/id</DataItem>\n";
+  out += "        </Attribute>\n";
+  for (const XdmfField& field : dump.fields) {
+    append_attribute(out, dump, field);
+  }
+  out += "      </Grid>\n";
+}
+
+// Writes text to path through path + ".tmp"; returns an error description or "".
+std::string write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp_path = path + ".tmp";
+  std::FILE* file = std::fopen(tmp_path.c_str(), "w");
+  if (file == nullptr) {
+    return "cannot create " + tmp_path + ": " + std::strerror(errno);
+  }
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp_path, ignored);
+    return "cannot write " + tmp_path + ": " + std::strerror(written ? errno : write_errno);
+  }
+  std::error_code error;
+  std::filesystem::rename(tmp_path, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp_path, ignored);
+    return "cannot rename " + tmp_path + " to " + path + ": " + error.message();
+  }
+  return {};
+}
+
+} // namespace
+
+XdmfDump xdmf_entry(const std::string& file, const DumpHeader& header, std::int64_t n_global,
+                    const std::vector<FieldView>& fields,
+                    const std::vector<IntFieldView>& int_fields) {
+  XdmfDump dump{file, header.time, header.step, n_global, header.dimension, {}};
+  for (const FieldView& field : fields) {
+    dump.fields.push_back({field.name, field.components, false});
+  }
+  for (const IntFieldView& field : int_fields) {
+    dump.fields.push_back({field.name, 1, true});
+  }
+  return dump;
+}
+
+std::string xdmf_document(const std::vector<XdmfDump>& dumps) {
+  std::string out = "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+                    "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+                    "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+                    "  <Domain>\n"
+                    "    <Grid Name=\"particles\" GridType=\"Collection\" "
+                    "CollectionType=\"Temporal\">\n";
+  for (const XdmfDump& dump : dumps) {
+    if (dump.n > 0) {
+      append_grid(out, dump);
+    }
+  }
+  out += "    </Grid>\n"
+         "  </Domain>\n"
+         "</Xdmf>\n";
+  return out;
+}
+
+XdmfSeries::XdmfSeries(MPI_Comm comm, std::string path, std::vector<XdmfDump> dumps)
+    : comm_(comm), path_(std::move(path)), dumps_(std::move(dumps)) {}
+
+void XdmfSeries::add(XdmfDump dump) {
+  dumps_.push_back(std::move(dump));
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  std::string error = rank == 0 ? write_atomically(path_, xdmf_document(dumps_)) : std::string();
+  unsigned long long size = error.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm_);
+  if (size > 0) {
+    error.resize(size);
+    MPI_Bcast(error.data(), static_cast<int>(size), MPI_CHAR, 0, comm_);
+    throw std::runtime_error("cannot write XDMF index " + path_ + ": " + error);
+  }
+}
+
+} // namespace shard::io

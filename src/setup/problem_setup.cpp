@@ -1,0 +1,114 @@
+#include "shard/setup/problem_setup.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "shard/setup/lattice.hpp"
+#include "shard/setup/shapes.hpp"
+
+namespace shard::setup {
+
+namespace {
+// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+} // namespace
+
+double counter_uniform(std::uint64_t seed, std::int64_t id, std::uint64_t stream) {
+  const std::uint64_t k = mix(mix(mix(seed) ^ static_cast<std::uint64_t>(id)) ^ stream);
+  return static_cast<double>(k >> 11) * 0x1.0p-53;
+}
+
+void build_particles(const config::Config& cfg, core::ParticleStore& s) {
+  const int dim = config::dimension(cfg.run.geometry);
+  const auto D = static_cast<std::size_t>(dim);
+  struct Made {
+    config::Vec3 x;
+    double volume;
+    std::size_t body;
+  };
+  std::vector<Made> made;
+  for (std::size_t b = 0; b < cfg.bodies.size(); ++b) {
+    const auto& body = cfg.bodies[b];
+    const Bounds bb = bounds_of(body.shape, dim);
+    const bool fit = is_box(body.shape) && body.lattice == config::Lattice::cubic;
+    const LatticePoints lp = make_lattice(body.lattice, dim, bb.lo, bb.hi, body.spacing, fit);
+    for (const auto& p : lp.points)
+      if (inside(body.shape, dim, p)) made.push_back({p, lp.cell_volume, b});
+  }
+  if (made.empty()) throw std::runtime_error("the bodies of the deck contain no particle");
+  if (made.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::runtime_error("too many particles for one rank");
+
+  s.resize_real(made.size());
+  const double eta = cfg.sph.h_over_dx;
+  for (std::size_t i = 0; i < made.size(); ++i) {
+    const auto& body = cfg.bodies[made[i].body];
+    const auto& mat = cfg.materials[static_cast<std::size_t>(body.material_index)];
+    const double rho = body.density.value_or(mat.density);
+    s.id[i] = static_cast<std::int64_t>(i);
+    s.material[i] = body.material_index;
+    s.m[i] = rho * made[i].volume;
+    s.rho[i] = rho;
+    s.u[i] = body.internal_energy;
+    s.h[i] = eta * std::pow(made[i].volume, 1.0 / dim);
+    double rr = 0.0;
+    for (std::size_t d = 0; d < D; ++d) {
+      double xd = made[i].x[d];
+      if (body.jitter > 0.0)
+        xd += body.jitter * body.spacing * (2.0 * counter_uniform(cfg.run.seed, s.id[i], d) - 1.0);
+      s.x[i * D + d] = xd;
+      if (body.radial_velocity) {
+        const double t = xd - body.radial_velocity->center[d];
+        rr += t * t;
+      }
+    }
+    for (std::size_t d = 0; d < D; ++d) {
+      double vd = body.velocity[d];
+      if (body.radial_velocity) {
+        const double r = std::sqrt(rr);
+        vd = r > 0.0 ? body.radial_velocity->speed * (s.x[i * D + d] - body.radial_velocity->center[d]) / r
+                     : 0.0;
+      }
+      s.v[i * D + d] = vd;
+      s.a[i * D + d] = 0.0;
+    }
+  }
+
+  // Energy deposits: the specific energy E / M_inside is added to every particle within the
+  // radius; with none inside, the nearest particle takes all of it.
+  for (const auto& dep : cfg.deposits) {
+    double mass = 0.0;
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::max();
+    auto dist2 = [&](std::size_t i) {
+      double r2 = 0.0;
+      for (std::size_t d = 0; d < D; ++d) {
+        const double t = s.x[i * D + d] - dep.center[d];
+        r2 += t * t;
+      }
+      return r2;
+    };
+    for (std::size_t i = 0; i < s.n_real(); ++i) {
+      const double r2 = dist2(i);
+      if (r2 <= dep.radius * dep.radius) mass += s.m[i];
+      if (r2 < best) {
+        best = r2;
+        nearest = i;
+      }
+    }
+    if (mass > 0.0) {
+      for (std::size_t i = 0; i < s.n_real(); ++i)
+        if (dist2(i) <= dep.radius * dep.radius) s.u[i] += dep.energy / mass;
+    } else {
+      s.u[nearest] += dep.energy / s.m[nearest];
+    }
+  }
+}
+
+} // namespace shard::setup

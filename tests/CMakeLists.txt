@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB SHARD_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(shard_unit_tests ${SHARD_UNIT_TESTS})
+target_link_libraries(shard_unit_tests PRIVATE shard_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(shard_unit_tests PRIVATE
+                           SHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(shard_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
+  add_subdirectory(regression)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/decks_bad/CMakeLists.txt)
+  add_subdirectory(decks_bad)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
+  add_subdirectory(mpi)
+endif()

@@ -1,0 +1,18 @@
+# Verification problems with analytic references, run through the solver as a user's deck.
+file(GLOB SHARD_REGRESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(shard_regression_tests ${SHARD_REGRESSION_TESTS} mpi_gtest_main.cpp
+               verification_support.cpp)
+target_link_libraries(shard_regression_tests PRIVATE shard_lib GTest::gtest)
+target_compile_definitions(shard_regression_tests PRIVATE SHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(shard_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression
+                     TEST_FILTER "-RankIndependence.*")
+
+# The same problems on several ranks must give the same answer as on one.
+set(SHARD_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+foreach(np 2 3 4)
+  add_test(NAME rank_independence_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   $<TARGET_FILE:shard_regression_tests> --gtest_filter=RankIndependence.*)
+  set_tests_properties(rank_independence_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${SHARD_MPI_ENV}"
+                       PROCESSORS 2)
+endforeach()

@@ -1,0 +1,75 @@
+#include "verification_support.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "shard/config/deck.hpp"
+
+namespace shard::verification {
+
+config::Config verification_deck(const std::string& name) {
+  return config::load_deck(std::string(SHARD_SOURCE_DIR) + "/inputs/verification/" + name +
+                           ".toml");
+}
+
+Run run(const config::Config& cfg) {
+  app::RunOptions opt;
+  opt.write_output = false;
+  opt.progress = false;
+  app::Simulation sim(cfg, MPI_COMM_WORLD, opt);
+  Run out;
+  out.summary = sim.run();
+  const auto& s = sim.store();
+  const auto D = static_cast<std::size_t>(s.dim());
+  for (std::size_t i = 0; i < s.n_real(); ++i) {
+    double r2 = 0.0, xv = 0.0;
+    for (std::size_t d = 0; d < D; ++d) {
+      r2 += s.x[i * D + d] * s.x[i * D + d];
+      xv += s.x[i * D + d] * s.v[i * D + d];
+    }
+    const double r = std::sqrt(r2);
+    out.r.push_back(D == 1 ? s.x[i] : r);
+    out.vr.push_back(D == 1 ? s.v[i] : (r > 0 ? xv / r : 0.0));
+    out.rho.push_back(s.rho[i]);
+    out.p.push_back(s.p[i]);
+    out.h.push_back(s.h[i]);
+  }
+  return out;
+}
+
+double mean_in(const Run& run, const std::vector<double>& value, double lo, double hi) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.r.size(); ++i)
+    if (run.r[i] >= lo && run.r[i] < hi) {
+      sum += value[i];
+      ++n;
+    }
+  if (n == 0) throw std::runtime_error("mean_in: no particle in the interval");
+  return sum / n;
+}
+
+double peak_density_radius(const Run& run, double dr) {
+  double rmax = 0.0;
+  for (double r : run.r) rmax = std::max(rmax, r);
+  const auto nb = static_cast<std::size_t>(rmax / dr) + 1;
+  std::vector<double> sum(nb, 0.0);
+  std::vector<int> count(nb, 0);
+  for (std::size_t i = 0; i < run.r.size(); ++i) {
+    const auto b = static_cast<std::size_t>(run.r[i] / dr);
+    sum[b] += run.rho[i];
+    ++count[b];
+  }
+  std::size_t best = 0;
+  double best_rho = -1.0;
+  for (std::size_t b = 0; b < nb; ++b)
+    if (count[b] > 0 && sum[b] / count[b] > best_rho) {
+      best_rho = sum[b] / count[b];
+      best = b;
+    }
+  return (static_cast<double>(best) + 0.5) * dr;
+}
+
+} // namespace shard::verification

@@ -1,0 +1,30 @@
+#pragma once
+// Shared helpers of the verification tests: run a deck of inputs/verification, and reduce the
+// particle state to radial profiles.
+#include <string>
+#include <vector>
+
+#include "shard/app/simulation.hpp"
+#include "shard/config/config.hpp"
+
+namespace shard::verification {
+
+config::Config verification_deck(const std::string& name); // inputs/verification/<name>.toml
+
+struct Run {
+  app::RunSummary summary;
+  std::vector<double> r;   // distance from the origin (1D: x)
+  std::vector<double> vr;  // radial velocity
+  std::vector<double> rho, p, h;
+};
+
+// Run a configuration on MPI_COMM_WORLD without writing output.
+Run run(const config::Config& cfg);
+
+// Mean of `value` over the particles whose r lies in [lo, hi).
+double mean_in(const Run& run, const std::vector<double>& value, double lo, double hi);
+
+// Radius of the peak of the density binned in shells of width dr (the SPH shock position).
+double peak_density_radius(const Run& run, double dr);
+
+} // namespace shard::verification

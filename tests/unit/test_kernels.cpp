@@ -1,0 +1,84 @@
+// Kernels: normalisation and gradient consistency by numerical quadrature, in 1, 2 and 3D.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "shard/kernel/kernel.hpp"
+
+using namespace shard::kernel;
+
+namespace {
+
+// Integral of W over R^d by the radial quadrature: int_0^{2h} W(r) S_d r^{d-1} dr with composite
+// Simpson's rule, S_1 = 2, S_2 = 2 pi, S_3 = 4 pi.
+template <class K> double integral_of_w(double h) {
+  constexpr int d = K::dim;
+  const double surface = d == 1 ? 2.0 : (d == 2 ? 2.0 * std::numbers::pi : 4.0 * std::numbers::pi);
+  const int n = 20000;
+  const double R = K::support * h, dr = R / n;
+  double s = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double r = k * dr;
+    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    s += w * K::w(r, h) * surface * std::pow(r, d - 1);
+  }
+  return s * dr / 3.0;
+}
+
+// Gradient consistency: int x_a dW/dx_b dV = -delta_ab, radially -S_d/d int r^d dW/dr dr = 1.
+template <class K> double gradient_moment(double h) {
+  constexpr int d = K::dim;
+  const double surface = d == 1 ? 2.0 : (d == 2 ? 2.0 * std::numbers::pi : 4.0 * std::numbers::pi);
+  const int n = 20000;
+  const double R = K::support * h, dr = R / n;
+  double s = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double r = k * dr;
+    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    s += w * K::dw_dr(r, h) * std::pow(r, d);
+  }
+  return -surface / d * s * dr / 3.0;
+}
+
+// Derivative against a central difference of W.
+template <class K> double max_derivative_error(double h) {
+  double worst = 0.0;
+  for (double q = 0.05; q < 1.95; q += 0.05) {
+    const double r = q * h, e = 1e-6 * h;
+    const double fd = (K::w(r + e, h) - K::w(r - e, h)) / (2 * e);
+    worst = std::max(worst, std::abs(fd - K::dw_dr(r, h)) / (K::w(0.0, h) / h));
+  }
+  return worst;
+}
+
+template <class K> void check_kernel() {
+  for (double h : {0.1, 1.0, 3.7}) {
+    EXPECT_NEAR(integral_of_w<K>(h), 1.0, 1e-6) << "h = " << h;
+    EXPECT_NEAR(gradient_moment<K>(h), 1.0, 1e-6) << "h = " << h;
+    EXPECT_LT(max_derivative_error<K>(h), 1e-6);
+    EXPECT_EQ(K::w(K::support * h, h), 0.0);
+    EXPECT_EQ(K::dw_dr(K::support * h * 1.01, h), 0.0);
+  }
+}
+
+} // namespace
+
+TEST(Kernels, CubicSpline1D) { check_kernel<Kernel<CubicSpline<1>, 1>>(); }
+TEST(Kernels, CubicSpline2D) { check_kernel<Kernel<CubicSpline<2>, 2>>(); }
+TEST(Kernels, CubicSpline3D) { check_kernel<Kernel<CubicSpline<3>, 3>>(); }
+TEST(Kernels, WendlandC2_1D) { check_kernel<Kernel<WendlandC2<1>, 1>>(); }
+TEST(Kernels, WendlandC2_2D) { check_kernel<Kernel<WendlandC2<2>, 2>>(); }
+TEST(Kernels, WendlandC2_3D) { check_kernel<Kernel<WendlandC2<3>, 3>>(); }
+TEST(Kernels, WendlandC4_1D) { check_kernel<Kernel<WendlandC4<1>, 1>>(); }
+TEST(Kernels, WendlandC4_2D) { check_kernel<Kernel<WendlandC4<2>, 2>>(); }
+TEST(Kernels, WendlandC4_3D) { check_kernel<Kernel<WendlandC4<3>, 3>>(); }
+
+TEST(Kernels, CubicSplineHandValues) {
+  // f(0) = 1, f(1) = 1/4, f(1.5) = 1/32; 3D sigma = 1/pi.
+  using K = Kernel<CubicSpline<3>, 3>;
+  EXPECT_DOUBLE_EQ(K::w(0.0, 1.0), 1.0 / std::numbers::pi);
+  EXPECT_DOUBLE_EQ(K::w(1.0, 1.0), 0.25 / std::numbers::pi);
+  EXPECT_DOUBLE_EQ(K::w(1.5, 1.0), 0.25 * 0.125 / std::numbers::pi);
+  EXPECT_DOUBLE_EQ(K::dw_dr(1.0, 1.0), -0.75 / std::numbers::pi);
+}
