@@ -49,14 +49,14 @@ ExactRiemann::ExactRiemann(GasState left, GasState right, double gamma)
 
   if (left_wave() == Wave::shock) {
     const double ratio = p_star_ / left_.p;
-    rho_star_left_ = left_.rho * (ratio + gm) / (gm * ratio + 1.0); // Toro eq. 4.50
+    rho_star_left_ = left_.rho * (ratio + gm) / (gm * ratio + 1.0);                // Toro eq. 4.50
     left_head_ = left_.u - a_left_ * std::sqrt((g + 1.0) / (2.0 * g) * ratio + z); // eq. 4.52
     left_tail_ = left_head_;
   } else {
     const double ratio = p_star_ / left_.p;
     rho_star_left_ = left_.rho * std::pow(ratio, 1.0 / g); // Toro eq. 4.53
-    left_head_ = left_.u - a_left_;                          // Toro eq. 4.55
-    left_tail_ = u_star_ - a_left_ * std::pow(ratio, z);     // Toro eqs. 4.54-4.55
+    left_head_ = left_.u - a_left_;                        // Toro eq. 4.55
+    left_tail_ = u_star_ - a_left_ * std::pow(ratio, z);   // Toro eqs. 4.54-4.55
   }
 
   if (right_wave() == Wave::shock) {
@@ -67,8 +67,8 @@ ExactRiemann::ExactRiemann(GasState left, GasState right, double gamma)
   } else {
     const double ratio = p_star_ / right_.p;
     rho_star_right_ = right_.rho * std::pow(ratio, 1.0 / g); // Toro eq. 4.60
-    right_head_ = right_.u + a_right_;                         // Toro eq. 4.62
-    right_tail_ = u_star_ + a_right_ * std::pow(ratio, z);     // Toro eqs. 4.61-4.62
+    right_head_ = right_.u + a_right_;                       // Toro eq. 4.62
+    right_tail_ = u_star_ + a_right_ * std::pow(ratio, z);   // Toro eqs. 4.61-4.62
   }
 }
 
@@ -108,9 +108,9 @@ void ExactRiemann::solve_star_pressure() {
   // (eq. 4.48) approximation.
   const double p_min = std::min(left_.p, right_.p);
   const double p_max = std::max(left_.p, right_.p);
-  const double p_pv = std::max(0.0, 0.5 * (left_.p + right_.p) -
-                                        0.125 * du * (left_.rho + right_.rho) *
-                                            (a_left_ + a_right_));
+  const double p_pv =
+      std::max(0.0, 0.5 * (left_.p + right_.p) -
+                        0.125 * du * (left_.rho + right_.rho) * (a_left_ + a_right_));
   double guess = p_pv;
   if (!(p_max / p_min <= 2.0 && p_min <= p_pv && p_pv <= p_max)) {
     if (p_pv < p_min) {
@@ -119,10 +119,10 @@ void ExactRiemann::solve_star_pressure() {
       const double den = a_left_ / std::pow(left_.p, z) + a_right_ / std::pow(right_.p, z);
       guess = std::pow(num / den, 1.0 / z);
     } else {
-      const double gl = std::sqrt(2.0 / ((g + 1.0) * left_.rho) /
-                                  (p_pv + (g - 1.0) / (g + 1.0) * left_.p));
-      const double gr = std::sqrt(2.0 / ((g + 1.0) * right_.rho) /
-                                  (p_pv + (g - 1.0) / (g + 1.0) * right_.p));
+      const double gl =
+          std::sqrt(2.0 / ((g + 1.0) * left_.rho) / (p_pv + (g - 1.0) / (g + 1.0) * left_.p));
+      const double gr =
+          std::sqrt(2.0 / ((g + 1.0) * right_.rho) / (p_pv + (g - 1.0) / (g + 1.0) * right_.p));
       guess = (gl * left_.p + gr * right_.p - du) / (gl + gr);
     }
   }
@@ -173,7 +173,8 @@ GasState ExactRiemann::sample(double s) const {
     }
     // Inside the left rarefaction fan (Toro 2009, eq. 4.56).
     const double c = g1 + g2 / a_left_ * (left_.u - s);
-    return {left_.rho * std::pow(c, 2.0 / (g - 1.0)), g1 * (a_left_ + 0.5 * (g - 1.0) * left_.u + s),
+    return {left_.rho * std::pow(c, 2.0 / (g - 1.0)),
+            g1 * (a_left_ + 0.5 * (g - 1.0) * left_.u + s),
             left_.p * std::pow(c, 2.0 * g / (g - 1.0))};
   }
   if (s > right_head_) {

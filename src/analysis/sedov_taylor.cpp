@@ -1,11 +1,14 @@
 #include "shard/analysis/sedov_taylor.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace shard::analysis {
 
@@ -27,26 +30,62 @@ constexpr std::array<double, 4> gauss_weights = {
     0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
     0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
-template <class F> double adaptive_kronrod(const F& f, double a, double b, double tol, int depth) {
+struct Panel {
+  double a, b, value, error;
+};
+
+template <class F> Panel kronrod_panel(const F& f, double a, double b) {
   const double half = 0.5 * (b - a);
   const double mid = 0.5 * (a + b);
   const double f_mid = f(mid);
   double kronrod = kronrod_weights[7] * f_mid;
   double gauss = gauss_weights[3] * f_mid;
+  double absolute = kronrod_weights[7] * std::abs(f_mid);
   for (int i = 0; i < 7; ++i) {
-    const double pair = f(mid - half * kronrod_nodes[i]) + f(mid + half * kronrod_nodes[i]);
-    kronrod += kronrod_weights[i] * pair;
+    const double lo = f(mid - half * kronrod_nodes[i]);
+    const double hi = f(mid + half * kronrod_nodes[i]);
+    kronrod += kronrod_weights[i] * (lo + hi);
+    absolute += kronrod_weights[i] * (std::abs(lo) + std::abs(hi));
     if (i % 2 == 1) {
-      gauss += gauss_weights[i / 2] * pair;
+      gauss += gauss_weights[i / 2] * (lo + hi);
     }
   }
-  kronrod *= half;
-  gauss *= half;
-  if (depth == 0 || std::abs(kronrod - gauss) <= tol) {
-    return kronrod;
+  // The Gauss-Kronrod difference, floored at the rounding level of the panel.
+  const double error = std::max(std::abs(half * (kronrod - gauss)),
+                                50.0 * std::numeric_limits<double>::epsilon() * half * absolute);
+  return {a, b, half * kronrod, error};
+}
+
+// Globally adaptive Gauss-Kronrod quadrature (the QAG strategy of QUADPACK, Piessens et al.
+// 1983): the panel with the largest error estimate is bisected until the summed estimate falls
+// below rel_tol times the integral or the panel budget is spent.
+template <class F> double integrate(const F& f, double a, double b, double rel_tol) {
+  constexpr std::size_t max_panels = 4000;
+  std::vector<Panel> panels{kronrod_panel(f, a, b)};
+  while (panels.size() < max_panels) {
+    double value = 0.0;
+    double error = 0.0;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      value += panels[i].value;
+      error += panels[i].error;
+      if (panels[i].error > panels[worst].error) {
+        worst = i;
+      }
+    }
+    if (error <= rel_tol * std::abs(value)) {
+      break;
+    }
+    const Panel split = panels[worst];
+    const double mid = 0.5 * (split.a + split.b);
+    panels[worst] = kronrod_panel(f, split.a, mid);
+    panels.push_back(kronrod_panel(f, mid, split.b));
   }
-  return adaptive_kronrod(f, a, mid, 0.5 * tol, depth - 1) +
-         adaptive_kronrod(f, mid, b, 0.5 * tol, depth - 1);
+  double value = 0.0;
+  for (const Panel& panel : panels) {
+    value += panel.value;
+  }
+  return value;
 }
 
 // Surface of the unit sphere in d dimensions; for d = 1 both sides of the plane count.
@@ -70,7 +109,8 @@ SedovTaylor::SedovTaylor(double gamma, int dim) : gamma_(gamma), dim_(dim) {
     throw std::invalid_argument("SedovTaylor: gamma must be finite and > 1");
   }
   const double j = dim;
-  // Denominator of Kamm & Timmes' d; it vanishes at gamma = 7 in spherical symmetry.
+  // Denominator of Kamm's d; it vanishes at gamma = 7 in spherical symmetry, where the shock
+  // value V2 meets the singular point V* = 2 / (j (gamma - 1) + 2) (Kamm 2000, eqs. 18-19).
   const double d_den = j * (3.0 - gamma) + 2.0 * (gamma - 1.0);
   if (!(d_den > 0.0)) {
     throw std::invalid_argument("SedovTaylor: spherical blast needs gamma < 7");
@@ -80,7 +120,7 @@ SedovTaylor::SedovTaylor(double gamma, int dim) : gamma_(gamma), dim_(dim) {
   singular_ = std::abs(gamma - 2.0) < 1e-8;
   const double g = singular_ ? 2.0 : gamma;
 
-  // Kamm & Timmes 2007, eqs. for a, b, c, d, e and alpha_0..alpha_5 with omega = 0.
+  // Kamm 2000, eqs. 33-37 for a, b, c, d, e and eqs. 42-47 for alpha_0..alpha_5, omega = 0.
   a_ = (j + 2.0) * (g + 1.0) / 4.0;
   b_ = (g + 1.0) / (g - 1.0);
   c_ = (j + 2.0) * g / 2.0;
@@ -102,13 +142,14 @@ SedovTaylor::SedovTaylor(double gamma, int dim) : gamma_(gamma), dim_(dim) {
   xi0_ = std::pow(alpha_, -1.0 / (j + 2.0));
 }
 
-// Sedov's parametric solution in the form of Kamm & Timmes 2007 (omega = 0):
+// Sedov's parametric solution in the form of Kamm 2000, eqs. 29-32 and 38-41 (omega = 0):
 //   x1 = a V, x2 = b (c V - 1), x3 = d (1 - e V), x4 = b (1 - c V / gamma),
 //   lambda = x1^-a0 x2^-a2 x3^-a1,  f = x1 lambda,
 //   g = x2^a3 x3^a4 x4^a5,  h = x1^(j a0) x3^(a4 - 2 a1) x4^(1 + a5).
 // At gamma = 2, x3 = x4 = x and a4 ln x3 + a5 ln x4 tends to
 //   S = -(2 - j)/(j + 2) ln x - 4 j/(j + 2) + 3 j V / x,
-// obtained by differentiating the vanishing numerator (j + 2) a1 ln x3 - 2 ln x4 in gamma.
+// the derivative in gamma of the vanishing numerator (j + 2) a1 ln x3 - 2 ln x4; this is the
+// omega = j (2 - gamma) solution of Book 1994 (Shock Waves 4, 1), eqs. 23-25.
 SedovTaylor::Similarity SedovTaylor::similarity(double log_delta) const {
   const double j = dim_;
   const double delta = std::exp(log_delta);
@@ -172,7 +213,9 @@ double SedovTaylor::solve_log_delta(double log_lambda) const {
   return s;
 }
 
-// I = int_0^1 (g f^2 + h) lambda^(d-1) dlambda, evaluated in the variable ln(delta), where the
+// I = int_0^1 (g f^2 + h) lambda^(d-1) dlambda, the energy integral of Kamm 2000 (eqs. 57-58,
+// 67-68) in the form alpha = sigma_d 8 I / ((d+2)^2 (gamma^2-1)), sigma_d = 2, 2 pi, 4 pi (both
+// half-spaces counted in planar symmetry). It is evaluated in the variable ln(delta), where the
 // integrand decays like lambda^d towards the centre; the part below lambda^d = e^-60 is dropped.
 double SedovTaylor::energy_integral() const {
   const double j = dim_;
@@ -183,8 +226,7 @@ double SedovTaylor::energy_integral() const {
     return (std::exp(sim.log_g + 2.0 * sim.log_f) + std::exp(sim.log_h)) *
            std::exp(j * sim.log_lambda) * sim.dlog_lambda;
   };
-  const double rough = adaptive_kronrod(integrand, s_lo, s_hi, 1e-6, 8);
-  return adaptive_kronrod(integrand, s_lo, s_hi, 1e-14 * std::abs(rough), 40);
+  return integrate(integrand, s_lo, s_hi, 1e-13);
 }
 
 double SedovTaylor::shock_radius(double E, double rho0, double t) const {
@@ -214,8 +256,10 @@ SedovTaylor::Point SedovTaylor::profile(double r, double E, double rho0, double 
   if (r == radius) {
     return {rho2, v2, p2};
   }
-  const double log_lambda = std::log(r / radius); // -infinity at the centre
-  const double s = r > 0.0 ? solve_log_delta(log_lambda) : -std::numeric_limits<double>::infinity();
+  // At the centre (or where r / R underflows) ln(delta) = -infinity gives the limiting state.
+  const double lambda = r / radius;
+  const double s =
+      lambda > 0.0 ? solve_log_delta(std::log(lambda)) : -std::numeric_limits<double>::infinity();
   const Similarity sim = similarity(s);
   return {rho2 * std::exp(sim.log_g), v2 * std::exp(sim.log_f), p2 * std::exp(sim.log_h)};
 }

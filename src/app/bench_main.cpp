@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
       const auto& p = s.phases;
       const double np = static_cast<double>(sim.store().n_real());
       double nb = 0;
-      for (std::size_t i = 0; i < sim.store().n_real(); ++i) nb += sim.store().neighbours[i];
+      for (std::size_t i = 0; i < sim.store().n_real(); ++i)
+        nb += sim.store().neighbours[i];
       std::printf("shard-bench: 3D Sedov %d^3 = %.0f particles, %lld steps, %d rank(s), %s, "
                   "h/dx %.2f, mean neighbours %.1f\n",
                   n, np, static_cast<long long>(s.steps), size, kernel.c_str(), eta, nb / np);

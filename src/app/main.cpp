@@ -35,18 +35,21 @@ int run(int argc, char** argv, int rank) {
     return code == 0 ? 0 : exit_bad_input;
   }
   if (version) {
-    if (rank == 0) std::cout << "shard " << shard::version_string << " (" << shard::git_describe << ")\n";
+    if (rank == 0)
+      std::cout << "shard " << shard::version_string << " (" << shard::git_describe << ")\n";
     return 0;
   }
   if (deck.empty()) {
-    if (rank == 0) std::cerr << "shard: no deck given (see shard --help)\n";
+    if (rank == 0)
+      std::cerr << "shard: no deck given (see shard --help)\n";
     return exit_bad_input;
   }
   shard::config::Config cfg;
   try {
     cfg = shard::config::load_deck(deck);
   } catch (const shard::config::DeckError& e) {
-    if (rank == 0) std::cerr << e.what() << "\n";
+    if (rank == 0)
+      std::cerr << e.what() << "\n";
     return exit_bad_input;
   }
   if (check) {
@@ -62,10 +65,12 @@ int run(int argc, char** argv, int rank) {
     shard::app::Simulation sim(std::move(cfg), MPI_COMM_WORLD, opt);
     sim.run();
   } catch (const shard::integrate::PhysicsFailure& e) {
-    if (rank == 0) std::cerr << deck << ": run stopped: " << e.what() << "\n";
+    if (rank == 0)
+      std::cerr << deck << ": run stopped: " << e.what() << "\n";
     return exit_physics;
   } catch (const shard::app::InputError& e) {
-    if (rank == 0) std::cerr << deck << ": " << e.what() << "\n";
+    if (rank == 0)
+      std::cerr << deck << ": " << e.what() << "\n";
     return exit_bad_input;
   }
   return 0;
@@ -88,7 +93,8 @@ int main(int argc, char** argv) {
     MPI_Finalize();
     return code;
   }
-  if (code == 1) MPI_Abort(MPI_COMM_WORLD, 1);
+  if (code == 1)
+    MPI_Abort(MPI_COMM_WORLD, 1);
   MPI_Finalize();
   return 0;
 }

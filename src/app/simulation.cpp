@@ -31,7 +31,8 @@ namespace {
 const std::vector<std::string> default_fields = {"x", "v", "rho", "p", "u", "h", "m", "cs"};
 
 std::string basename_of(const config::Config& cfg) {
-  if (!cfg.output.basename.empty()) return cfg.output.basename;
+  if (!cfg.output.basename.empty())
+    return cfg.output.basename;
   const std::string stem = fs::path(cfg.deck_path).stem().string();
   return stem.empty() ? "shard" : stem;
 }
@@ -49,22 +50,27 @@ void prepare_output_dir(const std::string& dir, const std::string& base, bool fo
     }
     if (problem.empty()) {
       fs::create_directories(p, ec);
-      if (ec) problem = "cannot create output directory '" + dir + "': " + ec.message();
+      if (ec)
+        problem = "cannot create output directory '" + dir + "': " + ec.message();
     }
   }
   int bad = problem.empty() ? 0 : 1;
   MPI_Bcast(&bad, 1, MPI_INT, 0, dom.comm());
   if (bad) {
-    if (!dom.is_root()) problem = "output directory problem (see rank 0)";
+    if (!dom.is_root())
+      problem = "output directory problem (see rank 0)";
     throw InputError(problem);
   }
 }
 
 std::string format_seconds(double s) {
   char buf[32];
-  if (s < 120) std::snprintf(buf, sizeof buf, "%.1fs", s);
-  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.1fs", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
   return buf;
 }
 
@@ -91,24 +97,29 @@ Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
 }
 
 void Simulation::write_dump(double time, std::int64_t step) {
-  if (!output_) return;
+  if (!output_)
+    return;
   const std::size_t first = domain_.first(), last = domain_.last();
   const std::size_t n_local = last - first;
   std::vector<io::FieldView> views;
   std::vector<io::IntFieldView> ints;
   for (const auto& name : output_->fields) {
-    if (name == "id") continue; // always written
+    if (name == "id")
+      continue; // always written
     if (name == "material") {
       ints.push_back({"material", store_.material.data() + first});
       continue;
     }
     const core::FieldInfo* f = store_.find(name);
-    if (!f) continue; // the deck schema allows only registered names
+    if (!f)
+      continue; // the deck schema allows only registered names
     views.push_back({f->name, f->components, f->unit,
                      f->data->data() + first * static_cast<std::size_t>(f->components)});
   }
-  io::DumpHeader header{time, step, store_.dim(), cfg_.run.title, cfg_.deck_text,
-                        std::string(shard::version_string) + " (" + shard::git_describe + ")"};
+  io::DumpHeader header{
+      time,           step,
+      store_.dim(),   cfg_.run.title,
+      cfg_.deck_text, std::string(shard::version_string) + " (" + shard::git_describe + ")"};
   char name[64];
   std::snprintf(name, sizeof name, "_%04d.h5", output_->dumps);
   const std::string file = output_->basename + name;
@@ -127,13 +138,15 @@ RunSummary Simulation::run() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   double dt = propagator_->initialise();
-  if (cfg_.time.dt_initial > 0.0) dt = std::min(dt, cfg_.time.dt_initial);
+  if (cfg_.time.dt_initial > 0.0)
+    dt = std::min(dt, cfg_.time.dt_initial);
   sum.initial = analysis::totals(store_);
   const double E0 = sum.initial.total();
   const bool root = domain_.is_root() && options_.progress;
 
   auto history_row = [&](std::int64_t step, double t, double dt_now) {
-    if (!output_) return;
+    if (!output_)
+      return;
     const auto tot = analysis::totals(store_);
     io::HistoryRow row;
     row.step = step;
@@ -166,7 +179,8 @@ RunSummary Simulation::run() {
   while (t < end - tiny && (cfg_.run.max_steps < 0 || step < cfg_.run.max_steps)) {
     // Land exactly on dump times and on the end time.
     const double target = std::min(next_dump, end);
-    if (t + dt > target - tiny) dt = target - t;
+    if (t + dt > target - tiny)
+      dt = target - t;
     if (cfg_.time.dt_min > 0.0 && dt < cfg_.time.dt_min && target - t > cfg_.time.dt_min)
       throw integrate::PhysicsFailure("time step " + std::to_string(dt) +
                                       " s fell below dt_min at step " + std::to_string(step));
@@ -174,15 +188,16 @@ RunSummary Simulation::run() {
     try {
       dt_next = propagator_->step(dt);
     } catch (const integrate::PhysicsFailure& e) {
-      throw integrate::PhysicsFailure("step " + std::to_string(step + 1) + ", t = " +
-                                      std::to_string(t + dt) + " s: " + e.what());
+      throw integrate::PhysicsFailure("step " + std::to_string(step + 1) +
+                                      ", t = " + std::to_string(t + dt) + " s: " + e.what());
     }
     t += dt;
     ++step;
     history_row(step, t, dt);
     if (t >= next_dump - tiny) {
       write_dump(t, step);
-      while (next_dump <= t + tiny) next_dump += every > 0.0 ? every : end;
+      while (next_dump <= t + tiny)
+        next_dump += every > 0.0 ? every : end;
     }
     const double w = wall();
     if (root && (step - last_progress_step >= cfg_.output.progress_every ||
@@ -193,7 +208,8 @@ RunSummary Simulation::run() {
       std::snprintf(line, sizeof line,
                     "step %7lld  t %.4e s  dt %.3e s  N %zu  wall %s  left ~%s  dE/E %.2e\n",
                     static_cast<long long>(step), t, dt, store_.n_real(), format_seconds(w).c_str(),
-                    format_seconds(left).c_str(), E0 != 0.0 ? (tot.total() - E0) / std::abs(E0) : 0.0);
+                    format_seconds(left).c_str(),
+                    E0 != 0.0 ? (tot.total() - E0) / std::abs(E0) : 0.0);
       std::cout << line << std::flush;
       last_progress_wall = w;
       last_progress_step = step;
@@ -219,9 +235,9 @@ RunSummary Simulation::run() {
   sum.phases = propagator_->times();
   sum.dumps = output_ ? output_->dumps : 0;
   sum.particle_steps_per_second =
-      sum.wall_seconds > 0 ? static_cast<double>(store_.n_real()) * static_cast<double>(step) /
-                                 sum.wall_seconds
-                           : 0.0;
+      sum.wall_seconds > 0
+          ? static_cast<double>(store_.n_real()) * static_cast<double>(step) / sum.wall_seconds
+          : 0.0;
   if (root) {
     const auto& ph = sum.phases;
     std::printf("done: %lld steps to t = %.6e s in %s (%.3e particle-steps/s on %d rank(s))\n"
@@ -229,9 +245,9 @@ RunSummary Simulation::run() {
                 "  phases (rank 0): neighbours %.2fs, density %.2fs, eos %.2fs, forces %.2fs, "
                 "update %.2fs, communication %.2fs\n",
                 static_cast<long long>(step), t, format_seconds(sum.wall_seconds).c_str(),
-                sum.particle_steps_per_second, domain_.size(), sum.energy_error,
-                sum.momentum_error, sum.dumps, output_ ? output_->dir.c_str() : "-",
-                ph.neighbours, ph.density, ph.eos, ph.forces, ph.update, ph.communication);
+                sum.particle_steps_per_second, domain_.size(), sum.energy_error, sum.momentum_error,
+                sum.dumps, output_ ? output_->dir.c_str() : "-", ph.neighbours, ph.density, ph.eos,
+                ph.forces, ph.update, ph.communication);
     std::fflush(stdout);
   }
   return sum;

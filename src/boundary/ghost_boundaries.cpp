@@ -26,10 +26,13 @@ void GhostBoundaries::transform_point(const Image& b, int side, const double* in
                                       double* out) const {
   if (b.type == config::BoundaryType::reflecting) {
     double dist = -b.offset;
-    for (int d = 0; d < dim_; ++d) dist += b.n[d] * in[d];
-    for (int d = 0; d < dim_; ++d) out[d] = in[d] - 2.0 * dist * b.n[d];
+    for (int d = 0; d < dim_; ++d)
+      dist += b.n[d] * in[d];
+    for (int d = 0; d < dim_; ++d)
+      out[d] = in[d] - 2.0 * dist * b.n[d];
   } else {
-    for (int d = 0; d < dim_; ++d) out[d] = in[d];
+    for (int d = 0; d < dim_; ++d)
+      out[d] = in[d];
     out[b.axis] += side * (b.hi - b.lo);
   }
 }
@@ -37,10 +40,13 @@ void GhostBoundaries::transform_point(const Image& b, int side, const double* in
 void GhostBoundaries::transform_vector(const Image& b, const double* in, double* out) const {
   if (b.type == config::BoundaryType::reflecting) {
     double vn = 0.0;
-    for (int d = 0; d < dim_; ++d) vn += b.n[d] * in[d];
-    for (int d = 0; d < dim_; ++d) out[d] = in[d] - 2.0 * vn * b.n[d];
+    for (int d = 0; d < dim_; ++d)
+      vn += b.n[d] * in[d];
+    for (int d = 0; d < dim_; ++d)
+      out[d] = in[d] - 2.0 * vn * b.n[d];
   } else {
-    for (int d = 0; d < dim_; ++d) out[d] = in[d];
+    for (int d = 0; d < dim_; ++d)
+      out[d] = in[d];
   }
 }
 
@@ -57,7 +63,8 @@ void GhostBoundaries::generate(core::ParticleStore& s, double reach) {
       const double* xi = &s.x[i * D];
       if (im.type == config::BoundaryType::reflecting) {
         double dist = -im.offset;
-        for (std::size_t d = 0; d < D; ++d) dist += im.n[d] * xi[d];
+        for (std::size_t d = 0; d < D; ++d)
+          dist += im.n[d] * xi[d];
         if (dist < reach) {
           source_.push_back(i);
           boundary_.push_back(static_cast<int>(b));
@@ -88,7 +95,8 @@ void GhostBoundaries::generate(core::ParticleStore& s, double reach) {
       for (const auto& f : s.fields()) {
         auto& data = *f.data;
         const auto nc = static_cast<std::size_t>(f.components);
-        for (std::size_t c = 0; c < nc; ++c) data[g * nc + c] = data[src * nc + c];
+        for (std::size_t c = 0; c < nc; ++c)
+          data[g * nc + c] = data[src * nc + c];
       }
       transform_point(im, side_[k], &s.x[src * D], &s.x[g * D]);
       transform_vector(im, &s.v[src * D], &s.v[g * D]);
@@ -105,21 +113,26 @@ void GhostBoundaries::refresh(core::ParticleStore& s,
   for (std::size_t k = 0; k < source_.size(); ++k) {
     const std::size_t g = s.n_real() + k;
     const std::size_t src = source_[k];
-    for (auto* f : scalars) (*f)[g] = (*f)[src];
+    for (auto* f : scalars)
+      (*f)[g] = (*f)[src];
     const Image& im = planes_[static_cast<std::size_t>(boundary_[k])];
-    for (auto* f : vectors) transform_vector(im, &(*f)[src * D], &(*f)[g * D]);
+    for (auto* f : vectors)
+      transform_vector(im, &(*f)[src * D], &(*f)[g * D]);
   }
 }
 
 void GhostBoundaries::wrap_periodic(core::ParticleStore& s) const {
   const auto D = static_cast<std::size_t>(dim_);
   for (const Image& im : planes_) {
-    if (im.type != config::BoundaryType::periodic) continue;
+    if (im.type != config::BoundaryType::periodic)
+      continue;
     const double L = im.hi - im.lo;
     for (std::size_t i = 0; i < s.n_real(); ++i) {
       double& xa = s.x[i * D + static_cast<std::size_t>(im.axis)];
-      if (xa < im.lo) xa += L;
-      else if (xa >= im.hi) xa -= L;
+      if (xa < im.lo)
+        xa += L;
+      else if (xa >= im.hi)
+        xa -= L;
     }
   }
 }

@@ -24,9 +24,9 @@ using detail::interval;
 using detail::join_quoted;
 using detail::nearest;
 using detail::position_of;
-using detail::toml_string;
 using detail::Range;
 using detail::TableReader;
+using detail::toml_string;
 using detail::type_name;
 
 constexpr auto open_end = Range::End::open;
@@ -41,8 +41,7 @@ std::string one_line(std::string_view s) {
   return out;
 }
 
-std::string format_what(const std::string& path, SourcePosition where,
-                        const std::string& message) {
+std::string format_what(const std::string& path, SourcePosition where, const std::string& message) {
   if (where.line <= 0) {
     return one_line(path + ": " + message);
   }
@@ -147,9 +146,8 @@ std::vector<TableReader> array_section(const DeckContext& deck, const toml::tabl
   for (const auto& element : *array) {
     const auto* table = element.as_table();
     if (table == nullptr) {
-      deck.fail(element.source(), "every element of '" + std::string(name) +
-                                      "' must be a table " + header + ", got " +
-                                      std::string(type_name(element)));
+      deck.fail(element.source(), "every element of '" + std::string(name) + "' must be a table " +
+                                      header + ", got " + std::string(type_name(element)));
     }
     out.emplace_back(deck, *table, header);
   }
@@ -163,14 +161,14 @@ void read_run(DeckContext& deck, const TableReader& t, RunSection& run) {
   t.allow_only({"title", "geometry", "end_time", "max_steps", "seed"});
   run.title = t.required_string("title");
 
-  if (const toml::node* g = t.find("geometry"); g != nullptr && g->is_string() &&
-                                                g->as_string()->get() == "2d-cylindrical") {
+  if (const toml::node* g = t.find("geometry");
+      g != nullptr && g->is_string() && g->as_string()->get() == "2d-cylindrical") {
     t.fail(*g, "geometry \"2d-cylindrical\" (axisymmetric) in [run] is not supported by this "
                "version of Shard; use \"1d\", \"2d\" or \"3d\"");
   }
-  run.geometry = t.choice<Geometry>("geometry", {{"1d", Geometry::one_d},
-                                                 {"2d", Geometry::two_d},
-                                                 {"3d", Geometry::three_d}})
+  run.geometry = t.choice<Geometry>(
+                      "geometry",
+                      {{"1d", Geometry::one_d}, {"2d", Geometry::two_d}, {"3d", Geometry::three_d}})
                      .value_or(run.geometry);
   const int dim = dimension(run.geometry);
   deck.set_geometry(std::to_string(dim) + "d", dim);
@@ -235,8 +233,8 @@ void read_time(const TableReader& t, const RunSection& run, TimeSection& time) {
 // [output]
 
 constexpr std::array<std::string_view, 14> output_field_names{
-    "x", "v", "rho", "p", "u", "h", "m", "cs", "id", "material", "neighbours", "a", "du_dt",
-    "drho_dt"};
+    "x",  "v",  "rho",      "p",          "u", "h",     "m",
+    "cs", "id", "material", "neighbours", "a", "du_dt", "drho_dt"};
 
 std::string default_basename(const std::string& deck_path) {
   std::string stem = std::filesystem::path(deck_path).stem().string();
@@ -261,9 +259,8 @@ void read_output(const TableReader& t, const std::string& deck_path, OutputSecti
   if (const toml::node* fields = t.find("fields")) {
     const auto* array = fields->as_array();
     if (array == nullptr) {
-      t.fail(*fields,
-             "key 'fields' in [output] must be an array of strings, got " +
-                 std::string(type_name(*fields)));
+      t.fail(*fields, "key 'fields' in [output] must be an array of strings, got " +
+                          std::string(type_name(*fields)));
     }
     std::vector<std::string> names;
     for (std::size_t i = 0; i < array->size(); ++i) {
@@ -277,7 +274,8 @@ void read_output(const TableReader& t, const std::string& deck_path, OutputSecti
       const std::string_view name = s->get();
       if (std::find(output_field_names.begin(), output_field_names.end(), name) ==
           output_field_names.end()) {
-        std::string message = "unknown output field " + toml_string(name) + " in key 'fields' of [output]";
+        std::string message =
+            "unknown output field " + toml_string(name) + " in key 'fields' of [output]";
         if (const auto suggestion = nearest(name, output_field_names)) {
           message += "; did you mean \"" + std::string(*suggestion) + "\"?";
         } else {
@@ -286,7 +284,8 @@ void read_output(const TableReader& t, const std::string& deck_path, OutputSecti
         t.fail(element, message);
       }
       if (std::find(names.begin(), names.end(), name) != names.end()) {
-        t.fail(element, "output field " + toml_string(name) + " is listed twice in key 'fields' of [output]");
+        t.fail(element, "output field " + toml_string(name) +
+                            " is listed twice in key 'fields' of [output]");
       }
       names.emplace_back(name);
     }
@@ -299,8 +298,7 @@ void read_output(const TableReader& t, const std::string& deck_path, OutputSecti
     out.fields = std::move(names);
   }
   out.progress_every = t.integer("progress_every", at_least(1)).value_or(out.progress_every);
-  out.progress_seconds =
-      t.number_or("progress_seconds", out.progress_seconds, greater_than(0.0));
+  out.progress_seconds = t.number_or("progress_seconds", out.progress_seconds, greater_than(0.0));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -410,9 +408,8 @@ Shape read_shape(const TableReader& t) {
   const std::string geometry = t.deck().geometry_name();
   const auto* type_string = type_node->as_string();
   if (type_string == nullptr) {
-    t.fail(*type_node, t.key_in("type") + " must be a string, one of " +
-                           join_quoted(allowed, '"') + ", got " +
-                           std::string(type_name(*type_node)));
+    t.fail(*type_node, t.key_in("type") + " must be a string, one of " + join_quoted(allowed, '"') +
+                           ", got " + std::string(type_name(*type_node)));
   }
   const std::string_view type = type_string->get();
   const ShapeSpec* spec = nullptr;
@@ -456,8 +453,8 @@ Shape read_shape(const TableReader& t) {
     shape.radius = t.required_number("radius", greater_than(0.0));
     if (!(shape.inner_radius < shape.radius)) {
       t.fail(*t.find("inner_radius"),
-             "key 'inner_radius' in " + t.name() + " must be less than radius = " +
-                 detail::format_number(shape.radius) + ", got " +
+             "key 'inner_radius' in " + t.name() +
+                 " must be less than radius = " + detail::format_number(shape.radius) + ", got " +
                  detail::format_number(shape.inner_radius));
     }
     break;
@@ -470,6 +467,12 @@ Shape read_shape(const TableReader& t) {
   case ShapeType::plate: {
     shape.center = t.required_position("center");
     shape.axis = t.direction("axis").value_or(shape.axis);
+    // Plates are axis-aligned boxes: the axis must be one of x, y, z (either sign).
+    if (std::count(shape.axis.begin(), shape.axis.end(), 0.0) != 2) {
+      t.fail(*t.find("axis"), t.key_in("axis") +
+                                  " of a plate must point along x, y or z (e.g. [0, 0, 1]); "
+                                  "use a box for other orientations");
+    }
     shape.thickness = t.required_number("thickness", greater_than(0.0));
     t.require("width");
     const Vec3 width = *t.vector("width", 2, false);
@@ -518,9 +521,8 @@ std::vector<Body> read_bodies(const std::vector<TableReader>& tables,
     }
     b.shape = read_shape(t.required_subtable("shape"));
     b.spacing = t.required_number("spacing", greater_than(0.0));
-    b.lattice =
-        t.choice<Lattice>("lattice", {{"cubic", Lattice::cubic}, {"hcp", Lattice::hcp}})
-            .value_or(b.lattice);
+    b.lattice = t.choice<Lattice>("lattice", {{"cubic", Lattice::cubic}, {"hcp", Lattice::hcp}})
+                    .value_or(b.lattice);
     if (b.lattice == Lattice::hcp && t.deck().dim() == 1) {
       t.fail(*t.find("lattice"),
              "key 'lattice' in [[body]]: \"hcp\" needs geometry \"2d\" or \"3d\"; use \"cubic\" "
@@ -588,8 +590,8 @@ std::vector<Boundary> read_boundaries(const std::vector<TableReader>& tables) {
       t.allow_only({"type", "axis", "min", "max"});
       t.require("axis");
       const int dim = t.deck().dim();
-      b.axis = static_cast<int>(
-          *t.choice_index("axis", std::array<std::string_view, 3>{"x", "y", "z"}));
+      b.axis =
+          static_cast<int>(*t.choice_index("axis", std::array<std::string_view, 3>{"x", "y", "z"}));
       const toml::node& axis_node = *t.find("axis");
       const std::string axis_name = axis_node.as_string()->get();
       if (b.axis >= dim) {
@@ -669,8 +671,8 @@ Config load_deck(const std::string& path) {
   if (!in) {
     const int err = errno;
     throw DeckError(path, SourcePosition{},
-                    std::string("cannot open") + (err != 0 ? ": " + std::string(std::strerror(err))
-                                                           : std::string()));
+                    std::string("cannot open") +
+                        (err != 0 ? ": " + std::string(std::strerror(err)) : std::string()));
   }
   std::ostringstream buffer;
   buffer << in.rdbuf();

@@ -10,7 +10,9 @@ namespace shard::config::detail {
 
 namespace {
 
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+char lower(char c) {
+  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
 
 std::string format_value(const toml::node& node) {
   if (const auto* i = node.as_integer()) {
@@ -51,7 +53,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 std::optional<std::string_view> nearest(std::string_view word,
                                         std::span<const std::string_view> candidates) {
   // At most 3 edits, and at most half the word, so that short words get no far-fetched match.
-  const std::size_t max_distance = std::min<std::size_t>(3, std::max<std::size_t>(1, word.size() / 2));
+  const std::size_t max_distance =
+      std::min<std::size_t>(3, std::max<std::size_t>(1, word.size() / 2));
   std::optional<std::string_view> best;
   std::size_t best_distance = max_distance + 1;
   for (const auto candidate : candidates) {
@@ -238,7 +241,8 @@ double TableReader::to_number(const toml::node& node, std::string_view key,
     fail(node, key_in(key) + " must be a finite number, got " + format_number(x));
   }
   if (!range.contains(x)) {
-    fail(node, key_in(key) + " must satisfy " + range.describe(key) + ", got " + format_value(node));
+    fail(node,
+         key_in(key) + " must satisfy " + range.describe(key) + ", got " + format_value(node));
   }
   return x;
 }
@@ -282,8 +286,8 @@ std::optional<bool> TableReader::boolean(std::string_view key) const {
   }
   const auto* b = node->as_boolean();
   if (b == nullptr) {
-    fail(*node, key_in(key) + " must be a boolean (true or false), got " +
-                    std::string(type_name(*node)));
+    fail(*node,
+         key_in(key) + " must be a boolean (true or false), got " + std::string(type_name(*node)));
   }
   return b->get();
 }
@@ -308,8 +312,8 @@ std::string TableReader::required_string(std::string_view key) const {
   return *string(key);
 }
 
-std::optional<std::size_t> TableReader::choice_index(
-    std::string_view key, std::span<const std::string_view> names) const {
+std::optional<std::size_t>
+TableReader::choice_index(std::string_view key, std::span<const std::string_view> names) const {
   const toml::node* node = find(key);
   if (node == nullptr) {
     return std::nullopt;

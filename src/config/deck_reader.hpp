@@ -54,9 +54,15 @@ struct Range {
   std::string describe(std::string_view key) const;
 };
 
-constexpr Range any_value() { return {}; }
-constexpr Range greater_than(double a) { return {Range::End::open, a, Range::End::none, 0.0}; }
-constexpr Range at_least(double a) { return {Range::End::closed, a, Range::End::none, 0.0}; }
+constexpr Range any_value() {
+  return {};
+}
+constexpr Range greater_than(double a) {
+  return {Range::End::open, a, Range::End::none, 0.0};
+}
+constexpr Range at_least(double a) {
+  return {Range::End::closed, a, Range::End::none, 0.0};
+}
 constexpr Range interval(double a, Range::End lower_end, double b, Range::End upper_end) {
   return {lower_end, a, upper_end, b};
 }

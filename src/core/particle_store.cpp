@@ -5,7 +5,8 @@
 namespace shard::core {
 
 ParticleStore::ParticleStore(int dim) : dim_(dim) {
-  if (dim < 1 || dim > 3) throw std::invalid_argument("ParticleStore: dimension must be 1, 2 or 3");
+  if (dim < 1 || dim > 3)
+    throw std::invalid_argument("ParticleStore: dimension must be 1, 2 or 3");
   add("x", dim, "m", x);
   add("v", dim, "m/s", v);
   add("a", dim, "m/s^2", a);
@@ -33,14 +34,16 @@ void ParticleStore::add(const std::string& name, int components, const std::stri
 
 const FieldInfo* ParticleStore::find(const std::string& name) const {
   for (const auto& f : registry_)
-    if (f.name == name) return &f;
+    if (f.name == name)
+      return &f;
   return nullptr;
 }
 
 void ParticleStore::resize_all(std::size_t n) {
   id.resize(n);
   material.resize(n);
-  for (auto& f : registry_) f.data->resize(n * static_cast<std::size_t>(f.components));
+  for (auto& f : registry_)
+    f.data->resize(n * static_cast<std::size_t>(f.components));
   n_total_ = n;
 }
 
@@ -49,19 +52,24 @@ void ParticleStore::resize_real(std::size_t n) {
   resize_all(n);
 }
 
-void ParticleStore::resize_ghosts(std::size_t n_ghost) { resize_all(n_real_ + n_ghost); }
+void ParticleStore::resize_ghosts(std::size_t n_ghost) {
+  resize_all(n_real_ + n_ghost);
+}
 
 void ParticleStore::permute_real(const std::vector<std::size_t>& order) {
-  if (order.size() != n_real_) throw std::invalid_argument("permute_real: wrong permutation size");
+  if (order.size() != n_real_)
+    throw std::invalid_argument("permute_real: wrong permutation size");
   resize_ghosts(0);
   auto apply = [&](auto& vec, std::size_t nc) {
     auto old = vec;
     for (std::size_t k = 0; k < n_real_; ++k)
-      for (std::size_t c = 0; c < nc; ++c) vec[k * nc + c] = old[order[k] * nc + c];
+      for (std::size_t c = 0; c < nc; ++c)
+        vec[k * nc + c] = old[order[k] * nc + c];
   };
   apply(id, 1);
   apply(material, 1);
-  for (auto& f : registry_) apply(*f.data, static_cast<std::size_t>(f.components));
+  for (auto& f : registry_)
+    apply(*f.data, static_cast<std::size_t>(f.components));
 }
 
 } // namespace shard::core

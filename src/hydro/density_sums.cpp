@@ -28,12 +28,15 @@ void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool su
         r2 += dx[d] * dx[d];
       }
       const double r = std::sqrt(r2);
-      if (r >= K::support * hi) continue; // gather: only j inside i's own support
+      if (r >= K::support * hi)
+        continue; // gather: only j inside i's own support
       rho += m[j] * K::w(r, hi);
-      if (r == 0.0) continue;
+      if (r == 0.0)
+        continue;
       const double g = m[j] * K::dw_dr(r, hi) / r; // grad_i W = g x_ij / m_j
       double vdotx = 0.0;
-      for (int d = 0; d < D; ++d) vdotx += dv[d] * dx[d];
+      for (int d = 0; d < D; ++d)
+        vdotx += dv[d] * dx[d];
       div -= g * vdotx;
       if constexpr (D == 2) {
         curl[2] += g * (dv[0] * dx[1] - dv[1] * dx[0]);
@@ -43,7 +46,8 @@ void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool su
         curl[2] += g * (dv[0] * dx[1] - dv[1] * dx[0]);
       }
     }
-    if (summation) s.rho[i] = rho;
+    if (summation)
+      s.rho[i] = rho;
     const double rho_i = s.rho[i];
     s.div_v[i] = div / rho_i;
     s.curl_v[i] = std::sqrt(curl[0] * curl[0] + curl[1] * curl[1] + curl[2] * curl[2]) / rho_i;
@@ -51,8 +55,8 @@ void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool su
   }
 }
 
-#define SHARD_INSTANTIATE(D, SHAPE)                                                               \
-  template void density_sums<D, kernel::SHAPE<D>>(core::ParticleStore&,                           \
+#define SHARD_INSTANTIATE(D, SHAPE)                                                                \
+  template void density_sums<D, kernel::SHAPE<D>>(core::ParticleStore&,                            \
                                                   const neighbour::CellList&, bool);
 SHARD_FOR_EACH_KERNEL(SHARD_INSTANTIATE)
 #undef SHARD_INSTANTIATE

@@ -40,15 +40,15 @@ double momentum_energy(core::ParticleStore& s, const neighbour::CellList& nl,
         r2 += dx[d] * dx[d];
         vdotx += dv[d] * dx[d];
       }
-      if (r2 == 0.0) continue;
+      if (r2 == 0.0)
+        continue;
       const double r = std::sqrt(r2);
       const double hj = h[j];
       // gW_ij = g x_ij
       const double g = 0.5 * (K::dw_dr(r, hi) + K::dw_dr(r, hj)) / r;
       double visc = 0.0;
       if (vdotx < 0.0) {
-        const double fj =
-            av.balsara ? balsara_factor(s.div_v[j], s.curl_v[j], cs[j], hj) : 1.0;
+        const double fj = av.balsara ? balsara_factor(s.div_v[j], s.curl_v[j], cs[j], hj) : 1.0;
         const auto pv = monaghan_gingold(vdotx, r2, 0.5 * (hi + hj), 0.5 * (cs[i] + cs[j]),
                                          0.5 * (rho[i] + rho[j]), av.alpha, av.beta, av.epsilon);
         visc = 0.5 * (fi + fj) * pv.pi;
@@ -56,13 +56,15 @@ double momentum_energy(core::ParticleStore& s, const neighbour::CellList& nl,
       }
       const double f = pi_rho2 + p[j] / (rho[j] * rho[j]) + visc;
       const double mg = m[j] * g;
-      for (int d = 0; d < D; ++d) acc[d] -= mg * f * dx[d];
+      for (int d = 0; d < D; ++d)
+        acc[d] -= mg * f * dx[d];
       du += mg * (pi_rho2 + 0.5 * visc) * vdotx;
       drho += mg * vdotx;
       if (params.xsph > 0.0) {
         const double w = 0.5 * (K::w(r, hi) + K::w(r, hj));
         const double c = m[j] / (0.5 * (rho[i] + rho[j])) * w;
-        for (int d = 0; d < D; ++d) xs[d] -= c * dv[d];
+        for (int d = 0; d < D; ++d)
+          xs[d] -= c * dv[d];
       }
     }
     for (int d = 0; d < D; ++d) {
@@ -70,15 +72,17 @@ double momentum_energy(core::ParticleStore& s, const neighbour::CellList& nl,
       s.xsph[i * D + d] = params.xsph * xs[d];
     }
     s.du_dt[i] = du;
-    if (params.continuity) s.drho_dt[i] = drho;
+    if (params.continuity)
+      s.drho_dt[i] = drho;
     const double signal = cs[i] + 1.2 * (av.alpha * cs[i] + av.beta * mu_max);
-    if (signal > 0.0) dt_min = std::min(dt_min, params.cfl * hi / signal);
+    if (signal > 0.0)
+      dt_min = std::min(dt_min, params.cfl * hi / signal);
   }
   return dt_min;
 }
 
-#define SHARD_INSTANTIATE(D, SHAPE)                                                               \
-  template double momentum_energy<D, kernel::SHAPE<D>>(                                           \
+#define SHARD_INSTANTIATE(D, SHAPE)                                                                \
+  template double momentum_energy<D, kernel::SHAPE<D>>(                                            \
       core::ParticleStore&, const neighbour::CellList&, const ForceParameters&);
 SHARD_FOR_EACH_KERNEL(SHARD_INSTANTIATE)
 #undef SHARD_INSTANTIATE

@@ -36,7 +36,8 @@ template <int D, class Shape> class HydroPropagator final : public Propagator {
 public:
   HydroPropagator(const config::Config& cfg, core::ParticleStore& s, parallel::Domain& dom)
       : cfg_(cfg), s_(s), dom_(dom), ghosts_(cfg.boundaries, D) {
-    for (const auto& m : cfg.materials) eos_.push_back(material::make_equation_of_state(m.eos));
+    for (const auto& m : cfg.materials)
+      eos_.push_back(material::make_equation_of_state(m.eos));
     params_.viscosity = cfg.sph.viscosity;
     params_.continuity = cfg.sph.density == config::DensityMethod::continuity;
     params_.xsph = cfg.sph.xsph;
@@ -50,9 +51,12 @@ public:
     const double half = 0.5 * dt;
     {
       Timer t(times_.update);
-      for (std::size_t i = 0; i < n * D; ++i) s_.v_half[i] = s_.v[i] + half * s_.a[i];
-      for (std::size_t i = 0; i < n * D; ++i) s_.x[i] += dt * (s_.v_half[i] + s_.xsph[i]);
-      for (std::size_t i = 0; i < n * D; ++i) s_.v[i] = s_.v_half[i] + half * s_.a[i];
+      for (std::size_t i = 0; i < n * D; ++i)
+        s_.v_half[i] = s_.v[i] + half * s_.a[i];
+      for (std::size_t i = 0; i < n * D; ++i)
+        s_.x[i] += dt * (s_.v_half[i] + s_.xsph[i]);
+      for (std::size_t i = 0; i < n * D; ++i)
+        s_.v[i] = s_.v_half[i] + half * s_.a[i];
       for (std::size_t i = 0; i < n; ++i) {
         s_.u_half[i] = s_.u[i] + half * s_.du_dt[i];
         s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
@@ -66,10 +70,13 @@ public:
     const double dt_next = evaluate();
     {
       Timer t(times_.update);
-      for (std::size_t i = 0; i < n * D; ++i) s_.v[i] = s_.v_half[i] + half * s_.a[i];
-      for (std::size_t i = 0; i < n; ++i) s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
+      for (std::size_t i = 0; i < n * D; ++i)
+        s_.v[i] = s_.v_half[i] + half * s_.a[i];
+      for (std::size_t i = 0; i < n; ++i)
+        s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
       if (params_.continuity)
-        for (std::size_t i = 0; i < n; ++i) s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
+        for (std::size_t i = 0; i < n; ++i)
+          s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
     }
     equation_of_state();
     check_state(s_);
@@ -104,7 +111,8 @@ private:
         s_.permute_real(neighbour::morton_order(D, s_.x.data(), n));
       dom_.partition(n);
       double hmax = 0.0;
-      for (std::size_t i = 0; i < n; ++i) hmax = std::max(hmax, s_.h[i]);
+      for (std::size_t i = 0; i < n; ++i)
+        hmax = std::max(hmax, s_.h[i]);
       ghosts_.generate(s_, kappa * hmax);
       nl_.build<D>(s_.x.data(), s_.h.data(), s_.size(), dom_.first(), dom_.last(), kappa);
     }
@@ -114,7 +122,8 @@ private:
     }
     {
       Timer t(times_.communication);
-      if (!params_.continuity) dom_.allgather(s_.rho, 1);
+      if (!params_.continuity)
+        dom_.allgather(s_.rho, 1);
       dom_.allgather(s_.div_v, 1);
       dom_.allgather(s_.curl_v, 1);
       dom_.allgather(s_.neighbours, 1);
@@ -131,8 +140,10 @@ private:
       Timer t(times_.communication);
       dom_.allgather(s_.a, D);
       dom_.allgather(s_.du_dt, 1);
-      if (params_.continuity) dom_.allgather(s_.drho_dt, 1);
-      if (params_.xsph > 0.0) dom_.allgather(s_.xsph, D);
+      if (params_.continuity)
+        dom_.allgather(s_.drho_dt, 1);
+      if (params_.xsph > 0.0)
+        dom_.allgather(s_.xsph, D);
       dt_courant = dom_.min(dt_courant);
     }
     const double dt_force =

@@ -15,16 +15,20 @@ void check_state(const core::ParticleStore& s) {
               std::isfinite(s.u[i]) && std::isfinite(s.p[i]);
     for (std::size_t d = 0; d < D; ++d)
       ok = ok && std::isfinite(s.x[i * D + d]) && std::isfinite(s.v[i * D + d]);
-    if (ok) continue;
+    if (ok)
+      continue;
     ++count;
-    if (bad++ >= 5) continue;
+    if (bad++ >= 5)
+      continue;
     msg << (bad > 1 ? "; " : "") << "particle " << s.id[i] << " (material " << s.material[i]
         << ") at (";
-    for (std::size_t d = 0; d < D; ++d) msg << (d ? ", " : "") << s.x[i * D + d];
+    for (std::size_t d = 0; d < D; ++d)
+      msg << (d ? ", " : "") << s.x[i * D + d];
     msg << ") rho=" << s.rho[i] << " h=" << s.h[i] << " u=" << s.u[i] << " p=" << s.p[i];
   }
   if (count > 0)
-    throw PhysicsFailure("invalid state in " + std::to_string(count) + " particle(s): " + msg.str());
+    throw PhysicsFailure("invalid state in " + std::to_string(count) +
+                         " particle(s): " + msg.str());
 }
 
 } // namespace shard::integrate

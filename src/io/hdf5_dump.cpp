@@ -412,26 +412,11 @@ public:
                    H5Dclose);
     col_.check(dataset.get(), "cannot create dataset '" + name + "'");
     write_string_attribute(dataset.get(), "unit", unit);
-
-    const hsize_t block[2] = {static_cast<hsize_t>(std::max<std::int64_t>(count, 1)),
-                              static_cast<hsize_t>(components)};
-    const Handle memory_space(H5Screate_simple(rank, block, nullptr), H5Sclose);
-    col_.check(memory_space.get(), "cannot create the memory dataspace of '" + name + "'");
-    if (count > 0) {
-      const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
-      const hsize_t extent[2] = {static_cast<hsize_t>(count), static_cast<hsize_t>(components)};
-      col_.check(
-          H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, extent, nullptr),
-          "cannot select rows of '" + name + "'");
-    } else {
-      col_.check(H5Sselect_none(file_space.get()), "cannot clear the selection of '" + name + "'");
-      col_.check(H5Sselect_none(memory_space.get()),
-                 "cannot clear the selection of '" + name + "'");
+    // An empty dataset has no storage to write to.
+    if (n > 0) {
+      write_rows(name, dataset.get(), file_space.get(), memory_type, rank, components, first, count,
+                 rows);
     }
-    static const double nothing = 0.0;
-    col_.check(H5Dwrite(dataset.get(), memory_type, memory_space.get(), file_space.get(),
-                        transfer_.get(), count > 0 ? rows : &nothing),
-               "cannot write dataset '" + name + "'");
     col_.agree(dataset.close(), hdf5_failure("cannot close dataset '" + name + "'"));
   }
 
@@ -444,6 +429,30 @@ public:
   }
 
 private:
+  // The collective write; a rank without rows takes part with an empty selection.
+  void write_rows(const std::string& name, hid_t dataset, hid_t file_space, hid_t memory_type,
+                  int rank, int components, std::int64_t first, std::int64_t count,
+                  const void* rows) {
+    const hsize_t block[2] = {static_cast<hsize_t>(std::max<std::int64_t>(count, 1)),
+                              static_cast<hsize_t>(components)};
+    const Handle memory_space(H5Screate_simple(rank, block, nullptr), H5Sclose);
+    col_.check(memory_space.get(), "cannot create the memory dataspace of '" + name + "'");
+    if (count > 0) {
+      const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
+      const hsize_t extent[2] = {static_cast<hsize_t>(count), static_cast<hsize_t>(components)};
+      col_.check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, extent, nullptr),
+                 "cannot select rows of '" + name + "'");
+    } else {
+      col_.check(H5Sselect_none(file_space), "cannot clear the selection of '" + name + "'");
+      col_.check(H5Sselect_none(memory_space.get()),
+                 "cannot clear the selection of '" + name + "'");
+    }
+    static const double nothing = 0.0;
+    col_.check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space, transfer_.get(),
+                        count > 0 ? rows : &nothing),
+               "cannot write dataset '" + name + "'");
+  }
+
   const Collective& col_;
   Handle file_;
   Handle transfer_;

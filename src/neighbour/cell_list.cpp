@@ -17,39 +17,63 @@ template <int D> struct Grid {
   std::array<std::int64_t, D> coords(const double* xi) const {
     std::array<std::int64_t, D> c{};
     for (int d = 0; d < D; ++d)
-      c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>((xi[d] - lo[d]) / size), 0,
-                                      n[d] - 1);
+      c[d] =
+          std::clamp<std::int64_t>(static_cast<std::int64_t>((xi[d] - lo[d]) / size), 0, n[d] - 1);
     return c;
   }
   std::int64_t index(const std::array<std::int64_t, D>& c) const {
     std::int64_t k = 0;
-    for (int d = D - 1; d >= 0; --d) k = k * n[d] + c[d];
+    for (int d = D - 1; d >= 0; --d)
+      k = k * n[d] + c[d];
     return k;
   }
   std::int64_t count() const {
     std::int64_t k = 1;
-    for (int d = 0; d < D; ++d) k *= n[d];
+    for (int d = 0; d < D; ++d)
+      k *= n[d];
     return k;
   }
 };
 
-// Visit every cell in the box [c - range, c + range] clipped to the grid.
+// Visit every cell of the box [lo, up] (inclusive cell coordinates).
 template <int D, class F>
-void for_cells(const Grid<D>& g, const std::array<std::int64_t, D>& c, std::int64_t range, F&& f) {
-  std::array<std::int64_t, D> lo{}, hi{};
-  for (int d = 0; d < D; ++d) {
-    lo[d] = std::max<std::int64_t>(0, c[d] - range);
-    hi[d] = std::min<std::int64_t>(g.n[d] - 1, c[d] + range);
-  }
+void for_box(const std::array<std::int64_t, D>& lo, const std::array<std::int64_t, D>& up, F&& f) {
   if constexpr (D == 1) {
-    for (std::int64_t a = lo[0]; a <= hi[0]; ++a) f(std::array<std::int64_t, 1>{a});
+    for (std::int64_t a = lo[0]; a <= up[0]; ++a)
+      f(std::array<std::int64_t, 1>{a});
   } else if constexpr (D == 2) {
-    for (std::int64_t b = lo[1]; b <= hi[1]; ++b)
-      for (std::int64_t a = lo[0]; a <= hi[0]; ++a) f(std::array<std::int64_t, 2>{a, b});
+    for (std::int64_t b = lo[1]; b <= up[1]; ++b)
+      for (std::int64_t a = lo[0]; a <= up[0]; ++a)
+        f(std::array<std::int64_t, 2>{a, b});
   } else {
-    for (std::int64_t e = lo[2]; e <= hi[2]; ++e)
-      for (std::int64_t b = lo[1]; b <= hi[1]; ++b)
-        for (std::int64_t a = lo[0]; a <= hi[0]; ++a) f(std::array<std::int64_t, 3>{a, b, e});
+    for (std::int64_t e = lo[2]; e <= up[2]; ++e)
+      for (std::int64_t b = lo[1]; b <= up[1]; ++b)
+        for (std::int64_t a = lo[0]; a <= up[0]; ++a)
+          f(std::array<std::int64_t, 3>{a, b, e});
+  }
+}
+
+// Visit every row of cells along x in the box [lo, up]: f(first cell, last cell), whose members
+// are contiguous in cell order.
+template <int D, class Grid, class F>
+void for_rows(const Grid& g, const std::array<std::int64_t, D>& lo,
+              const std::array<std::int64_t, D>& up, F&& f) {
+  std::array<std::int64_t, D> c0 = lo, c1 = lo;
+  c1[0] = up[0];
+  if constexpr (D == 1) {
+    f(g.index(c0), g.index(c1));
+  } else if constexpr (D == 2) {
+    for (std::int64_t b = lo[1]; b <= up[1]; ++b) {
+      c0[1] = c1[1] = b;
+      f(g.index(c0), g.index(c1));
+    }
+  } else {
+    for (std::int64_t e = lo[2]; e <= up[2]; ++e)
+      for (std::int64_t b = lo[1]; b <= up[1]; ++b) {
+        c0[1] = c1[1] = b;
+        c0[2] = c1[2] = e;
+        f(g.index(c0), g.index(c1));
+      }
   }
 }
 
@@ -74,12 +98,14 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
   offset_.assign(last - first + 1, 0);
   list_.clear();
   scattered_.clear();
-  if (n == 0 || last <= first) return;
+  if (n == 0 || last <= first)
+    return;
 
-  // Cell size: kappa times the median smoothing length.
-  std::vector<double> hs(h, h + n);
-  std::nth_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(n / 2), hs.end());
-  double size = kappa * hs[n / 2];
+  // Cell size: half the support of the median smoothing length.
+  h_scratch_.assign(h, h + n);
+  std::nth_element(h_scratch_.begin(), h_scratch_.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                   h_scratch_.end());
+  double size = 0.5 * kappa * h_scratch_[n / 2];
   Grid<D> g;
   std::array<double, D> hi{};
   for (int d = 0; d < D; ++d) {
@@ -95,8 +121,10 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
   const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
   for (;;) {
     double cells = 1.0;
-    for (int d = 0; d < D; ++d) cells *= std::floor((hi[d] - g.lo[d]) / size) + 1.0;
-    if (cells <= max_cells) break;
+    for (int d = 0; d < D; ++d)
+      cells *= std::floor((hi[d] - g.lo[d]) / size) + 1.0;
+    if (cells <= max_cells)
+      break;
     size *= 1.5;
   }
   g.size = size;
@@ -120,44 +148,97 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
       cell_members_[fill[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
   }
 
-  auto range_of = [&](double hi_) {
-    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(kappa * hi_ / size)));
+  // The smallest smoothing length of the members of each cell.
+  cell_h_min_.assign(static_cast<std::size_t>(ncell), std::numeric_limits<double>::max());
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& hm = cell_h_min_[static_cast<std::size_t>(cell_of_[i])];
+    hm = std::min(hm, h[i]);
+  }
+  // The cells a particle searches: those overlapping the box [x - kappa h, x + kappa h].
+  auto search_box = [&](const double* xi, double hi_, std::array<std::int64_t, D>& lo,
+                        std::array<std::int64_t, D>& up) {
+    double a[D], b[D];
+    for (int d = 0; d < D; ++d) {
+      a[d] = xi[d] - kappa * hi_;
+      b[d] = xi[d] + kappa * hi_;
+    }
+    lo = g.coords(a);
+    up = g.coords(b);
   };
 
-  // Wide particles scatter themselves to partners that would not search far enough.
+  // Scatter: particle j reaches every i within kappa h_j, but i finds j itself only when j's
+  // cell lies in i's search box, which is certain when h_i >= h_j. So j scatters itself to the
+  // partners with smaller h whose box misses its cell.
   for (std::size_t j = 0; j < n; ++j) {
-    if (kappa * h[j] <= size) continue;
     const auto cj = g.coords(x + j * D);
-    const double rj2 = kappa * kappa * h[j] * h[j];
-    for_cells<D>(g, cj, range_of(h[j]), [&](const std::array<std::int64_t, D>& c) {
+    const double hj = h[j];
+    const double rj2 = kappa * kappa * hj * hj;
+    std::array<std::int64_t, D> lo, up;
+    search_box(x + j * D, hj, lo, up);
+    for_box<D>(lo, up, [&](const std::array<std::int64_t, D>& c) {
       const auto k = static_cast<std::size_t>(g.index(c));
+      const double hmin = cell_h_min_[k];
+      if (hmin >= hj)
+        return;
+      // Members whose support box holds x_j find j themselves: skip the cell when even its
+      // farthest point (Chebyshev distance) is within kappa h_min of x_j.
+      double far = 0.0;
+      for (int d = 0; d < D; ++d) {
+        const double a = g.lo[d] + static_cast<double>(c[d]) * g.size;
+        far = std::max({far, std::abs(x[j * D + d] - a), std::abs(a + g.size - x[j * D + d])});
+      }
+      if (far <= kappa * hmin)
+        return;
       for (std::size_t m = cell_start_[k]; m < cell_start_[k + 1]; ++m) {
         const auto i = static_cast<std::size_t>(cell_members_[m]);
-        if (i < first || i >= last || i == j) continue;
-        if (dist2<D>(x + i * D, x + j * D) >= rj2) continue;
-        const auto ci = g.coords(x + i * D);
-        const std::int64_t ri = range_of(h[i]);
+        if (i < first || i >= last || h[i] >= hj)
+          continue;
+        double cheb = 0.0;
+        for (int d = 0; d < D; ++d)
+          cheb = std::max(cheb, std::abs(x[i * D + d] - x[j * D + d]));
+        if (cheb <= kappa * h[i])
+          continue;
+        if (dist2<D>(x + i * D, x + j * D) >= rj2)
+          continue;
+        std::array<std::int64_t, D> li, ui;
+        search_box(x + i * D, h[i], li, ui);
         bool seen = true;
-        for (int d = 0; d < D; ++d) seen = seen && std::abs(ci[d] - cj[d]) <= ri;
-        if (!seen) scattered_.emplace_back(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
+        for (int d = 0; d < D; ++d)
+          seen = seen && cj[d] >= li[d] && cj[d] <= ui[d];
+        if (!seen)
+          scattered_.emplace_back(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
       }
     });
   }
   std::sort(scattered_.begin(), scattered_.end());
 
+  // Positions and smoothing lengths in cell order, so that a row of cells is one contiguous run.
+  x_sorted_.resize(n * D);
+  h_sorted_.resize(n);
+  for (std::size_t m = 0; m < n; ++m) {
+    const auto j = static_cast<std::size_t>(cell_members_[m]);
+    for (int d = 0; d < D; ++d)
+      x_sorted_[m * D + d] = x[j * D + d];
+    h_sorted_[m] = h[j];
+  }
+
   // Gather: each particle searches the cells its own support needs.
   std::size_t extra = 0;
+  const double k2 = kappa * kappa;
   for (std::size_t i = first; i < last; ++i) {
-    const auto ci = g.coords(x + i * D);
     const double hi_ = h[i];
-    for_cells<D>(g, ci, range_of(hi_), [&](const std::array<std::int64_t, D>& c) {
-      const auto k = static_cast<std::size_t>(g.index(c));
-      for (std::size_t m = cell_start_[k]; m < cell_start_[k + 1]; ++m) {
-        const std::int32_t j = cell_members_[m];
-        if (static_cast<std::size_t>(j) == i) continue;
-        const double hmax = std::max(hi_, h[j]);
-        if (dist2<D>(x + i * D, x + static_cast<std::size_t>(j) * D) < kappa * kappa * hmax * hmax)
-          list_.push_back(j);
+    const double* xi = x + i * D;
+    std::array<std::int64_t, D> lo, up;
+    search_box(xi, hi_, lo, up);
+    for_rows<D>(g, lo, up, [&](std::int64_t k0, std::int64_t k1) {
+      const std::size_t m1 = cell_start_[static_cast<std::size_t>(k1) + 1];
+      for (std::size_t m = cell_start_[static_cast<std::size_t>(k0)]; m < m1; ++m) {
+        const double hmax = std::max(hi_, h_sorted_[m]);
+        if (dist2<D>(xi, x_sorted_.data() + m * D) < k2 * hmax * hmax) {
+          const std::int32_t j = cell_members_[m];
+          if (static_cast<std::size_t>(j) != i)
+            list_.push_back(j);
+        }
       }
     });
     while (extra < scattered_.size() && static_cast<std::size_t>(scattered_[extra].first) == i)

@@ -30,15 +30,18 @@ std::uint64_t spread2(std::uint64_t v) {
 } // namespace
 
 std::uint64_t morton_key(int dim, const std::uint32_t* cell) {
-  if (dim == 1) return cell[0];
-  if (dim == 2) return spread2(cell[0]) | spread2(cell[1]) << 1;
+  if (dim == 1)
+    return cell[0];
+  if (dim == 2)
+    return spread2(cell[0]) | spread2(cell[1]) << 1;
   return spread3(cell[0]) | spread3(cell[1]) << 1 | spread3(cell[2]) << 2;
 }
 
 std::vector<std::size_t> morton_order(int dim, const double* x, std::size_t n) {
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  if (n == 0) return order;
+  if (n == 0)
+    return order;
   double lo[3], hi[3];
   for (int d = 0; d < dim; ++d) {
     lo[d] = std::numeric_limits<double>::max();

@@ -14,14 +14,15 @@ Domain::Domain(MPI_Comm comm) : comm_(comm) {
 void Domain::partition(std::size_t n) {
   bounds_.assign(static_cast<std::size_t>(size_) + 1, 0);
   for (int r = 0; r <= size_; ++r)
-    bounds_[static_cast<std::size_t>(r)] = n * static_cast<std::size_t>(r) /
-                                           static_cast<std::size_t>(size_);
+    bounds_[static_cast<std::size_t>(r)] =
+        n * static_cast<std::size_t>(r) / static_cast<std::size_t>(size_);
   first_ = bounds_[static_cast<std::size_t>(rank_)];
   last_ = bounds_[static_cast<std::size_t>(rank_) + 1];
 }
 
 void Domain::allgather(std::vector<double>& field, int components) const {
-  if (size_ == 1) return;
+  if (size_ == 1)
+    return;
   counts_.resize(static_cast<std::size_t>(size_));
   displs_.resize(static_cast<std::size_t>(size_));
   const auto nc = static_cast<std::size_t>(components);
@@ -56,6 +57,8 @@ bool Domain::any(bool flag) const {
   return out != 0;
 }
 
-void Domain::barrier() const { MPI_Barrier(comm_); }
+void Domain::barrier() const {
+  MPI_Barrier(comm_);
+}
 
 } // namespace shard::parallel

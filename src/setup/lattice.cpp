@@ -62,12 +62,14 @@ LatticePoints make_lattice(config::Lattice type, int dim, const config::Vec3& lo
         const double shift_y = (k % 2) * row / 3.0;
         p[0] = lo[0] + (i + 0.25) * dx + shift_x;
         p[1] = lo[1] + 0.5 * row + j * row + shift_y;
-        if (dim == 3) p[2] = lo[2] + 0.5 * layer + k * layer;
+        if (dim == 3)
+          p[2] = lo[2] + 0.5 * layer + k * layer;
         bool inside = true;
         for (int d = 0; d < dim; ++d)
           inside = inside && p[static_cast<std::size_t>(d)] >= lo[static_cast<std::size_t>(d)] &&
                    p[static_cast<std::size_t>(d)] <= hi[static_cast<std::size_t>(d)];
-        if (inside) out.points.push_back(p);
+        if (inside)
+          out.points.push_back(p);
       }
   return out;
 }

@@ -39,9 +39,11 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
     const bool fit = is_box(body.shape) && body.lattice == config::Lattice::cubic;
     const LatticePoints lp = make_lattice(body.lattice, dim, bb.lo, bb.hi, body.spacing, fit);
     for (const auto& p : lp.points)
-      if (inside(body.shape, dim, p)) made.push_back({p, lp.cell_volume, b});
+      if (inside(body.shape, dim, p))
+        made.push_back({p, lp.cell_volume, b});
   }
-  if (made.empty()) throw std::runtime_error("the bodies of the deck contain no particle");
+  if (made.empty())
+    throw std::runtime_error("the bodies of the deck contain no particle");
   if (made.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error("too many particles for one rank");
 
@@ -72,7 +74,8 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
       double vd = body.velocity[d];
       if (body.radial_velocity) {
         const double r = std::sqrt(rr);
-        vd = r > 0.0 ? body.radial_velocity->speed * (s.x[i * D + d] - body.radial_velocity->center[d]) / r
+        vd = r > 0.0 ? body.radial_velocity->speed *
+                           (s.x[i * D + d] - body.radial_velocity->center[d]) / r
                      : 0.0;
       }
       s.v[i * D + d] = vd;
@@ -96,7 +99,8 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
     };
     for (std::size_t i = 0; i < s.n_real(); ++i) {
       const double r2 = dist2(i);
-      if (r2 <= dep.radius * dep.radius) mass += s.m[i];
+      if (r2 <= dep.radius * dep.radius)
+        mass += s.m[i];
       if (r2 < best) {
         best = r2;
         nearest = i;
@@ -104,7 +108,8 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
     }
     if (mass > 0.0) {
       for (std::size_t i = 0; i < s.n_real(); ++i)
-        if (dist2(i) <= dep.radius * dep.radius) s.u[i] += dep.energy / mass;
+        if (dist2(i) <= dep.radius * dep.radius)
+          s.u[i] += dep.energy / mass;
     } else {
       s.u[nearest] += dep.energy / s.m[nearest];
     }

@@ -8,15 +8,20 @@ using config::ShapeType;
 using config::Vec3;
 
 namespace {
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 
 // Plate: a box of `thickness` along its axis (one of x, y, z) centred on `center`, with lateral
 // `width` along the two other axes in cyclic order.
 int plate_axis(const config::Shape& s) {
   int best = 0;
   for (int d = 1; d < 3; ++d)
-    if (std::abs(s.axis[static_cast<std::size_t>(d)]) > std::abs(s.axis[static_cast<std::size_t>(best)]))
+    if (std::abs(s.axis[static_cast<std::size_t>(d)]) >
+        std::abs(s.axis[static_cast<std::size_t>(best)]))
       best = d;
   return best;
 }
@@ -26,8 +31,10 @@ Bounds plate_bounds(const config::Shape& s) {
   for (int d = 0; d < 3; ++d) {
     const auto u = static_cast<std::size_t>(d);
     double half;
-    if (d == a) half = 0.5 * s.thickness;
-    else half = 0.5 * s.width[static_cast<std::size_t>((d - a + 2) % 3)];
+    if (d == a)
+      half = 0.5 * s.thickness;
+    else
+      half = 0.5 * s.width[static_cast<std::size_t>((d - a + 2) % 3)];
     b.lo[u] = s.center[u] - half;
     b.hi[u] = s.center[u] + half;
   }
@@ -84,7 +91,8 @@ bool inside(const config::Shape& s, int dim, const Vec3& p) {
     const Bounds b = bounds_of(s, dim);
     for (int d = 0; d < dim; ++d) {
       const auto u = static_cast<std::size_t>(d);
-      if (p[u] < b.lo[u] || p[u] > b.hi[u]) return false;
+      if (p[u] < b.lo[u] || p[u] > b.hi[u])
+        return false;
     }
     return true;
   }
@@ -101,7 +109,8 @@ bool inside(const config::Shape& s, int dim, const Vec3& p) {
   case ShapeType::cylinder: {
     const Vec3 r = sub(p, s.center);
     const double along = dot(r, s.axis);
-    if (along < 0.0 || along > s.length) return false;
+    if (along < 0.0 || along > s.length)
+      return false;
     const double perp2 = dot(r, r) - along * along;
     return perp2 <= s.radius * s.radius;
   }

@@ -48,7 +48,9 @@ std::filesystem::path make_scratch_dir() {
 
 } // namespace
 
-const std::filesystem::path& shard::test::scratch_dir() { return scratch; }
+const std::filesystem::path& shard::test::scratch_dir() {
+  return scratch;
+}
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);

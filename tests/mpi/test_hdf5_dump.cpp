@@ -110,15 +110,15 @@ enum class Spread { scattered, all_on_last, all_on_first };
 
 // The ids a rank holds: a scattered subset (with the last rank empty when there are several),
 // everything on one rank, ... always in a shuffled order.
-std::vector<std::int64_t> ids_of(int rank, int size, std::int64_t n, Spread spread,
-                                 unsigned seed) {
+std::vector<std::int64_t> ids_of(int rank, int size, std::int64_t n, Spread spread, unsigned seed) {
   std::vector<std::int64_t> ids;
   for (std::int64_t id = 0; id < n; ++id) {
     int owner = 0;
     switch (spread) {
     case Spread::scattered:
-      owner = size == 1 ? 0 : static_cast<int>(mix(static_cast<std::uint64_t>(id) + seed) %
-                                               static_cast<std::uint64_t>(size - 1));
+      owner = size == 1 ? 0
+                        : static_cast<int>(mix(static_cast<std::uint64_t>(id) + seed) %
+                                           static_cast<std::uint64_t>(size - 1));
       break;
     case Spread::all_on_last:
       owner = size - 1;
@@ -258,7 +258,9 @@ void expect_identical(const DumpContents& a, const DumpContents& b) {
   EXPECT_EQ(a.header.deck_text, b.header.deck_text);
 }
 
-std::string dump_path(const std::string& name) { return (scratch_dir() / name).string(); }
+std::string dump_path(const std::string& name) {
+  return (scratch_dir() / name).string();
+}
 
 // Runs body on every rank and returns the message each threw (empty if none).
 template <typename Body> std::string thrown_by(Body body) {
@@ -287,6 +289,12 @@ struct RoundTripCase {
   std::int64_t n;
 };
 
+std::string round_trip_name(const testing::TestParamInfo<RoundTripCase>& info) {
+  static const char* spreads[] = {"scattered", "all_on_last", "all_on_first"};
+  return std::to_string(info.param.dimension) + "d_" +
+         spreads[static_cast<int>(info.param.spread)] + "_n" + std::to_string(info.param.n);
+}
+
 class DumpRoundTrip : public testing::TestWithParam<RoundTripCase> {};
 
 TEST_P(DumpRoundTrip, EveryValueReadsBackExactlyAndMatchesASerialWrite) {
@@ -294,8 +302,7 @@ TEST_P(DumpRoundTrip, EveryValueReadsBackExactlyAndMatchesASerialWrite) {
   const Particles p = make_particles(c.n, c.dimension);
   const DumpHeader header = header_for(c.dimension);
   const std::string name = "d" + std::to_string(c.dimension) + "_s" +
-                           std::to_string(static_cast<int>(c.spread)) + "_n" +
-                           std::to_string(c.n);
+                           std::to_string(static_cast<int>(c.spread)) + "_n" + std::to_string(c.n);
   const std::string parallel_path = dump_path(name + "_parallel.h5");
   const std::string serial_path = dump_path(name + "_serial.h5");
 
@@ -323,15 +330,16 @@ TEST_P(DumpRoundTrip, EveryValueReadsBackExactlyAndMatchesASerialWrite) {
   MPI_Barrier(MPI_COMM_WORLD);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Layouts, DumpRoundTrip,
-    testing::Values(RoundTripCase{1, Spread::scattered, 1000},
-                    RoundTripCase{2, Spread::scattered, 2500},
-                    RoundTripCase{3, Spread::scattered, 3001},
-                    RoundTripCase{3, Spread::all_on_last, 517},
-                    RoundTripCase{2, Spread::all_on_first, 64},
-                    RoundTripCase{3, Spread::scattered, 2}, RoundTripCase{1, Spread::scattered, 1},
-                    RoundTripCase{2, Spread::scattered, 0}));
+INSTANTIATE_TEST_SUITE_P(Layouts, DumpRoundTrip,
+                         testing::Values(RoundTripCase{1, Spread::scattered, 1000},
+                                         RoundTripCase{2, Spread::scattered, 2500},
+                                         RoundTripCase{3, Spread::scattered, 3001},
+                                         RoundTripCase{3, Spread::all_on_last, 517},
+                                         RoundTripCase{2, Spread::all_on_first, 64},
+                                         RoundTripCase{3, Spread::scattered, 2},
+                                         RoundTripCase{1, Spread::scattered, 1},
+                                         RoundTripCase{2, Spread::scattered, 0}),
+                         round_trip_name);
 
 TEST(Dump, HeaderComesFromRankZeroAndLongDecksSurvive) {
   const Particles p = make_particles(50, 2);
@@ -348,7 +356,8 @@ TEST(Dump, HeaderComesFromRankZeroAndLongDecksSurvive) {
     mine.time = -1.0;
     mine.step = -1;
   }
-  const LocalRows local = rows_for(p, ids_of(world_rank(), world_size(), p.n, Spread::scattered, 5));
+  const LocalRows local =
+      rows_for(p, ids_of(world_rank(), world_size(), p.n, Spread::scattered, 5));
   const std::string path = dump_path("header.h5");
   write_dump(MPI_COMM_WORLD, path, mine, p.n, local.ids, local.views, local.int_views);
   const DumpContents dump = read_dump(path);
@@ -360,7 +369,8 @@ TEST(Dump, RewritingAPathReplacesTheOldDump) {
   const Particles p = make_particles(40, 3);
   DumpHeader header = header_for(3);
   const std::string path = dump_path("rewrite.h5");
-  const LocalRows local = rows_for(p, ids_of(world_rank(), world_size(), p.n, Spread::scattered, 9));
+  const LocalRows local =
+      rows_for(p, ids_of(world_rank(), world_size(), p.n, Spread::scattered, 9));
   write_dump(MPI_COMM_WORLD, path, header, p.n, local.ids, local.views, local.int_views);
   header.step = 99;
   write_dump(MPI_COMM_WORLD, path, header, p.n, local.ids, local.views, local.int_views);
@@ -376,8 +386,9 @@ TEST(Dump, BadArgumentsThrowTheSameErrorOnEveryRank) {
   const std::string path = dump_path("bad.h5");
 
   // Wrong total.
-  std::string message = thrown_by(
-      [&] { write_dump(MPI_COMM_WORLD, path, header, p.n + 1, local.ids, local.views, local.int_views); });
+  std::string message = thrown_by([&] {
+    write_dump(MPI_COMM_WORLD, path, header, p.n + 1, local.ids, local.views, local.int_views);
+  });
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("in total"), std::string::npos) << message;
   expect_same_failure_everywhere(message);
@@ -406,16 +417,18 @@ TEST(Dump, BadArgumentsThrowTheSameErrorOnEveryRank) {
 
   // No position field.
   std::vector<FieldView> without_x(local.views.begin() + 1, local.views.end());
-  message = thrown_by(
-      [&] { write_dump(MPI_COMM_WORLD, path, header, p.n, local.ids, without_x, local.int_views); });
+  message = thrown_by([&] {
+    write_dump(MPI_COMM_WORLD, path, header, p.n, local.ids, without_x, local.int_views);
+  });
   EXPECT_NE(message.find("'x'"), std::string::npos) << message;
   expect_same_failure_everywhere(message);
 
   // Positions with the wrong number of components.
   DumpHeader three_d = header;
   three_d.dimension = 3;
-  message = thrown_by(
-      [&] { write_dump(MPI_COMM_WORLD, path, three_d, p.n, local.ids, local.views, local.int_views); });
+  message = thrown_by([&] {
+    write_dump(MPI_COMM_WORLD, path, three_d, p.n, local.ids, local.views, local.int_views);
+  });
   EXPECT_NE(message.find("dimension"), std::string::npos) << message;
   expect_same_failure_everywhere(message);
 
@@ -433,8 +446,9 @@ TEST(Dump, BadArgumentsThrowTheSameErrorOnEveryRank) {
     if (rank == 1) {
       differing[2].unit = "g/cm^3";
     }
-    message = thrown_by(
-        [&] { write_dump(MPI_COMM_WORLD, path, header, p.n, local.ids, differing, local.int_views); });
+    message = thrown_by([&] {
+      write_dump(MPI_COMM_WORLD, path, header, p.n, local.ids, differing, local.int_views);
+    });
     EXPECT_NE(message.find("differs"), std::string::npos) << message;
     expect_same_failure_everywhere(message);
   }
@@ -447,7 +461,8 @@ TEST(Dump, BadArgumentsThrowTheSameErrorOnEveryRank) {
 TEST(Dump, FileSystemFailuresThrowOnEveryRankAndLeaveNoFiles) {
   const Particles p = make_particles(30, 3);
   const DumpHeader header = header_for(3);
-  const LocalRows local = rows_for(p, ids_of(world_rank(), world_size(), p.n, Spread::scattered, 4));
+  const LocalRows local =
+      rows_for(p, ids_of(world_rank(), world_size(), p.n, Spread::scattered, 4));
 
   const std::string missing_dir = dump_path("no/such/dir/dump.h5");
   std::string message = thrown_by([&] {
@@ -506,9 +521,13 @@ protected:
   std::string good_;
 };
 
-TEST_F(DamagedDump, TheGoodCopyReads) { EXPECT_EQ(read_dump(good_).n, 2000); }
+TEST_F(DamagedDump, TheGoodCopyReads) {
+  EXPECT_EQ(read_dump(good_).n, 2000);
+}
 
-TEST_F(DamagedDump, MissingFile) { expect_read_error(prefix_ + "absent.h5", "no such file"); }
+TEST_F(DamagedDump, MissingFile) {
+  expect_read_error(prefix_ + "absent.h5", "no such file");
+}
 
 TEST_F(DamagedDump, TextAndEmptyFilesAreNotHdf5) {
   const std::string text = prefix_ + "text.h5";
@@ -542,8 +561,8 @@ TEST_F(DamagedDump, ForeignHdf5FileIsRejected) {
   ASSERT_GE(file, 0);
   const hsize_t dims[1] = {10};
   const hid_t space = H5Screate_simple(1, dims, nullptr);
-  const hid_t dataset = H5Dcreate2(file, "temperature", H5T_IEEE_F64LE, space, H5P_DEFAULT,
-                                   H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t dataset =
+      H5Dcreate2(file, "temperature", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const std::vector<double> values(10, 300.0);
   H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
   H5Dclose(dataset);

@@ -51,12 +51,9 @@ XdmfDump two_d_dump() {
   header.time = 2.5e-6;
   header.step = 40;
   header.dimension = 2;
-  const std::vector<FieldView> fields = {{"x", 2, "m", nullptr},
-                                         {"v", 2, "m/s", nullptr},
-                                         {"rho", 1, "kg/m^3", nullptr},
-                                         {"stress", 4, "Pa", nullptr},
-                                         {"w", 3, "1/s", nullptr},
-                                         {"q", 5, "1", nullptr}};
+  const std::vector<FieldView> fields = {
+      {"x", 2, "m", nullptr},       {"v", 2, "m/s", nullptr}, {"rho", 1, "kg/m^3", nullptr},
+      {"stress", 4, "Pa", nullptr}, {"w", 3, "1/s", nullptr}, {"q", 5, "1", nullptr}};
   const std::vector<IntFieldView> int_fields = {{"material", nullptr}};
   return xdmf_entry("dump_00040.h5", header, 1234, fields, int_fields);
 }
@@ -273,9 +270,7 @@ TEST(History, AppendKeepsRowsAndTheEnergyReference) {
   EXPECT_EQ(numbers_of(fresh_lines[1])[11], 0.0);
 
   // Without append the file starts over.
-  {
-    HistoryWriter history(MPI_COMM_WORLD, path.string(), false);
-  }
+  { HistoryWriter history(MPI_COMM_WORLD, path.string(), false); }
   EXPECT_EQ(lines_of(path).size(), 1U);
   MPI_Barrier(MPI_COMM_WORLD);
 }

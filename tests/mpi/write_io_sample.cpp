@@ -85,15 +85,15 @@ void write_series(int dimension, const std::filesystem::path& dir, MPI_Comm comm
     std::int64_t n = 0;
     const auto local = static_cast<std::int64_t>(s.ids.size());
     MPI_Allreduce(&local, &n, 1, MPI_INT64_T, MPI_SUM, comm);
-    const std::vector<FieldView> fields = {{"x", dimension, "m", s.x.data()},
-                                           {"v", dimension, "m/s", s.v.data()},
-                                           {"m", 1, "kg", s.m.data()},
-                                           {"rho", 1, "kg/m^3", s.rho.data()},
-                                           {"u", 1, "J/kg", s.u.data()},
-                                           {"p", 1, "Pa", s.p.data()},
-                                           {"h", 1, "m", s.h.data()},
-                                           {"stress", dimension * dimension, "Pa",
-                                            s.stress.data()}};
+    const std::vector<FieldView> fields = {
+        {"x", dimension, "m", s.x.data()},
+        {"v", dimension, "m/s", s.v.data()},
+        {"m", 1, "kg", s.m.data()},
+        {"rho", 1, "kg/m^3", s.rho.data()},
+        {"u", 1, "J/kg", s.u.data()},
+        {"p", 1, "Pa", s.p.data()},
+        {"h", 1, "m", s.h.data()},
+        {"stress", dimension * dimension, "Pa", s.stress.data()}};
     const std::vector<IntFieldView> int_fields = {{"material", s.material.data()}};
     char name[64];
     std::snprintf(name, sizeof name, "%s_%05d.h5", base.c_str(), static_cast<int>(header.step));

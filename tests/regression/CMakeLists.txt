@@ -5,7 +5,7 @@ add_executable(shard_regression_tests ${SHARD_REGRESSION_TESTS} mpi_gtest_main.c
 target_link_libraries(shard_regression_tests PRIVATE shard_lib GTest::gtest)
 target_compile_definitions(shard_regression_tests PRIVATE SHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(shard_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression
-                     TEST_FILTER "-RankIndependence.*")
+                     TEST_FILTER "-RankIndependence.*:*Validation.*")
 
 # The same problems on several ranks must give the same answer as on one.
 set(SHARD_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)

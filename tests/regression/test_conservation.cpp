@@ -3,6 +3,8 @@
 // integration error.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "shard/config/deck.hpp"
 #include "verification_support.hpp"
 
@@ -51,6 +53,9 @@ max = 0.5
                                       "periodic_blast.toml");
   const auto run = verification::run(cfg);
   EXPECT_GT(run.summary.steps, 20);
+  std::printf("[measured] periodic blast: %lld steps, momentum error %.2e, energy error %.2e\n",
+              static_cast<long long>(run.summary.steps), run.summary.momentum_error,
+              run.summary.energy_error);
   EXPECT_LT(run.summary.momentum_error, 1e-12);
   EXPECT_LT(run.summary.energy_error, 1e-3);
 }

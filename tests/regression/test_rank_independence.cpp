@@ -36,12 +36,14 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps) {
   world.run();
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank != 0) return;
+  if (rank != 0)
+    return;
   app::Simulation alone(cfg, MPI_COMM_SELF, opt);
   alone.run();
   const auto a = state_by_id(world.store()), b = state_by_id(alone.store());
   ASSERT_EQ(a.size(), b.size());
-  for (const auto& [id, row] : a) ASSERT_EQ(row, b.at(id)) << "particle " << id;
+  for (const auto& [id, row] : a)
+    ASSERT_EQ(row, b.at(id)) << "particle " << id;
 }
 
 } // namespace

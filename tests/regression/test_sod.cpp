@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "shard/analysis/exact_riemann.hpp"
 #include "verification_support.hpp"
@@ -20,12 +21,16 @@ TEST(Sod, PlateausAndShockPositionMatchTheExactSolution) {
   // shock), each shrunk by a few smoothing lengths from its edges.
   const double tail = exact.left_tail_speed() * t, contact = exact.u_star() * t;
   const double shock = exact.right_head_speed() * t;
-  for (auto [lo, hi] : {std::pair{tail + 0.03, contact - 0.03}, std::pair{contact + 0.03, shock - 0.03}}) {
+  for (auto [lo, hi] :
+       {std::pair{tail + 0.03, contact - 0.03}, std::pair{contact + 0.03, shock - 0.03}}) {
     const double p = verification::mean_in(run, run.p, lo, hi);
     const double u = verification::mean_in(run, run.vr, lo, hi);
+    std::printf("[measured] sod: star region [%.3f, %.3f): p %.5f (exact %.5f, %+.2f%%), "
+                "u %.5f (exact %.5f, %+.2f%%)\n",
+                lo, hi, p, exact.p_star(), 100 * (p / exact.p_star() - 1), u, exact.u_star(),
+                100 * (u / exact.u_star() - 1));
     EXPECT_NEAR(p / exact.p_star(), 1.0, 0.02) << "[" << lo << ", " << hi << ")";
     EXPECT_NEAR(u / exact.u_star(), 1.0, 0.02) << "[" << lo << ", " << hi << ")";
-    RecordProperty("p_star_rel_error_" + std::to_string(lo), std::to_string(p / exact.p_star() - 1));
   }
 
   // Shock: the outermost particle whose pressure is above the mean of p* and p_R.
@@ -36,6 +41,8 @@ TEST(Sod, PlateausAndShockPositionMatchTheExactSolution) {
       x_shock = run.r[i];
       h_shock = run.h[i];
     }
+  std::printf("[measured] sod: shock at %.4f, exact %.4f, difference %.2f h\n", x_shock, shock,
+              std::abs(x_shock - shock) / h_shock);
   EXPECT_LT(std::abs(x_shock - shock), 2.0 * h_shock)
       << "shock at " << x_shock << ", exact " << shock << ", h " << h_shock;
 }

@@ -47,13 +47,15 @@ double mean_in(const Run& run, const std::vector<double>& value, double lo, doub
       sum += value[i];
       ++n;
     }
-  if (n == 0) throw std::runtime_error("mean_in: no particle in the interval");
+  if (n == 0)
+    throw std::runtime_error("mean_in: no particle in the interval");
   return sum / n;
 }
 
-double peak_density_radius(const Run& run, double dr) {
+double shock_radius_half_height(const Run& run, double dr, double rho0) {
   double rmax = 0.0;
-  for (double r : run.r) rmax = std::max(rmax, r);
+  for (double r : run.r)
+    rmax = std::max(rmax, r);
   const auto nb = static_cast<std::size_t>(rmax / dr) + 1;
   std::vector<double> sum(nb, 0.0);
   std::vector<int> count(nb, 0);
@@ -62,14 +64,21 @@ double peak_density_radius(const Run& run, double dr) {
     sum[b] += run.rho[i];
     ++count[b];
   }
-  std::size_t best = 0;
-  double best_rho = -1.0;
-  for (std::size_t b = 0; b < nb; ++b)
-    if (count[b] > 0 && sum[b] / count[b] > best_rho) {
-      best_rho = sum[b] / count[b];
-      best = b;
-    }
-  return (static_cast<double>(best) + 0.5) * dr;
+  std::vector<double> mean(nb, 0.0);
+  std::size_t peak = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    mean[b] = count[b] > 0 ? sum[b] / count[b] : 0.0;
+    if (mean[b] > mean[peak])
+      peak = b;
+  }
+  const double half = 0.5 * (rho0 + mean[peak]);
+  std::size_t b = peak;
+  while (b + 1 < nb && mean[b + 1] >= half)
+    ++b;
+  if (b + 1 >= nb)
+    throw std::runtime_error("shock_radius_half_height: the shock left the domain");
+  const double frac = (mean[b] - half) / (mean[b] - mean[b + 1]);
+  return (static_cast<double>(b) + 0.5 + frac) * dr;
 }
 
 } // namespace shard::verification

@@ -13,8 +13,8 @@ config::Config verification_deck(const std::string& name); // inputs/verificatio
 
 struct Run {
   app::RunSummary summary;
-  std::vector<double> r;   // distance from the origin (1D: x)
-  std::vector<double> vr;  // radial velocity
+  std::vector<double> r;  // distance from the origin (1D: x)
+  std::vector<double> vr; // radial velocity
   std::vector<double> rho, p, h;
 };
 
@@ -24,7 +24,9 @@ Run run(const config::Config& cfg);
 // Mean of `value` over the particles whose r lies in [lo, hi).
 double mean_in(const Run& run, const std::vector<double>& value, double lo, double hi);
 
-// Radius of the peak of the density binned in shells of width dr (the SPH shock position).
-double peak_density_radius(const Run& run, double dr);
+// The SPH shock radius: the density is averaged in shells of width dr, and the shock is where,
+// outside the peak, it falls to half-way between the ambient value rho0 and the peak (linear
+// interpolation between shells). The smeared SPH front straddles this point.
+double shock_radius_half_height(const Run& run, double dr, double rho0);
 
 } // namespace shard::verification

@@ -205,8 +205,7 @@ normal = [0, 0, 1]
   EXPECT_EQ(c.output.basename, "sphere");
   EXPECT_DOUBLE_EQ(c.output.every, 1e-6);
   // "x" and "id" are always written, so they head the list.
-  EXPECT_EQ(c.output.fields,
-            (std::vector<std::string>{"x", "id", "v", "rho", "p", "neighbours"}));
+  EXPECT_EQ(c.output.fields, (std::vector<std::string>{"x", "id", "v", "rho", "p", "neighbours"}));
   EXPECT_EQ(c.output.progress_every, 10);
   EXPECT_DOUBLE_EQ(c.output.progress_seconds, 2.0);
 
@@ -374,9 +373,9 @@ shape = { type = "cylinder", center = [0, 0, 0], radius = 0.5, length = 2 }
 
 TEST(Deck, DefaultBasenameWithoutOutputSection) {
   EXPECT_EQ(parse_deck(k_run3 + k_gas_box, "/a/b/sedov.toml").output.basename, "sedov");
-  EXPECT_EQ(parse_deck(k_run3 + k_gas_box + "[output]\ndir = \"x\"\n", "sedov.toml")
-                .output.basename,
-            "sedov");
+  EXPECT_EQ(
+      parse_deck(k_run3 + k_gas_box + "[output]\ndir = \"x\"\n", "sedov.toml").output.basename,
+      "sedov");
 }
 
 TEST(Deck, ErrorFormatAndPosition) {
@@ -474,8 +473,8 @@ spacing = 0.1
   EXPECT_EQ(undefined.where().column, 12);
   EXPECT_NE(undefined.message().find("undefined material \"c\""), std::string::npos);
 
-  const DeckError duplicate = deck_error(k_run3 + two_materials +
-                                         "[[material]]\nname = \"a\"\ndensity = 1\n" + k_gas_box);
+  const DeckError duplicate =
+      deck_error(k_run3 + two_materials + "[[material]]\nname = \"a\"\ndensity = 1\n" + k_gas_box);
   EXPECT_EQ(duplicate.where().line, 14);
   EXPECT_EQ(duplicate.where().column, 8);
   EXPECT_NE(duplicate.message().find("first defined at line 5"), std::string::npos);

@@ -57,22 +57,42 @@ template <class K> void check_kernel() {
     EXPECT_NEAR(integral_of_w<K>(h), 1.0, 1e-6) << "h = " << h;
     EXPECT_NEAR(gradient_moment<K>(h), 1.0, 1e-6) << "h = " << h;
     EXPECT_LT(max_derivative_error<K>(h), 1e-6);
-    EXPECT_EQ(K::w(K::support * h, h), 0.0);
+    // Compact support: zero at (to round-off) and beyond 2h.
+    EXPECT_LT(std::abs(K::w(K::support * h, h)), 1e-12 * K::w(0.0, h));
+    EXPECT_EQ(K::w(K::support * h * 1.01, h), 0.0);
     EXPECT_EQ(K::dw_dr(K::support * h * 1.01, h), 0.0);
   }
 }
 
 } // namespace
 
-TEST(Kernels, CubicSpline1D) { check_kernel<Kernel<CubicSpline<1>, 1>>(); }
-TEST(Kernels, CubicSpline2D) { check_kernel<Kernel<CubicSpline<2>, 2>>(); }
-TEST(Kernels, CubicSpline3D) { check_kernel<Kernel<CubicSpline<3>, 3>>(); }
-TEST(Kernels, WendlandC2_1D) { check_kernel<Kernel<WendlandC2<1>, 1>>(); }
-TEST(Kernels, WendlandC2_2D) { check_kernel<Kernel<WendlandC2<2>, 2>>(); }
-TEST(Kernels, WendlandC2_3D) { check_kernel<Kernel<WendlandC2<3>, 3>>(); }
-TEST(Kernels, WendlandC4_1D) { check_kernel<Kernel<WendlandC4<1>, 1>>(); }
-TEST(Kernels, WendlandC4_2D) { check_kernel<Kernel<WendlandC4<2>, 2>>(); }
-TEST(Kernels, WendlandC4_3D) { check_kernel<Kernel<WendlandC4<3>, 3>>(); }
+TEST(Kernels, CubicSpline1D) {
+  check_kernel<Kernel<CubicSpline<1>, 1>>();
+}
+TEST(Kernels, CubicSpline2D) {
+  check_kernel<Kernel<CubicSpline<2>, 2>>();
+}
+TEST(Kernels, CubicSpline3D) {
+  check_kernel<Kernel<CubicSpline<3>, 3>>();
+}
+TEST(Kernels, WendlandC2_1D) {
+  check_kernel<Kernel<WendlandC2<1>, 1>>();
+}
+TEST(Kernels, WendlandC2_2D) {
+  check_kernel<Kernel<WendlandC2<2>, 2>>();
+}
+TEST(Kernels, WendlandC2_3D) {
+  check_kernel<Kernel<WendlandC2<3>, 3>>();
+}
+TEST(Kernels, WendlandC4_1D) {
+  check_kernel<Kernel<WendlandC4<1>, 1>>();
+}
+TEST(Kernels, WendlandC4_2D) {
+  check_kernel<Kernel<WendlandC4<2>, 2>>();
+}
+TEST(Kernels, WendlandC4_3D) {
+  check_kernel<Kernel<WendlandC4<3>, 3>>();
+}
 
 TEST(Kernels, CubicSplineHandValues) {
   // f(0) = 1, f(1) = 1/4, f(1.5) = 1/32; 3D sigma = 1/pi.

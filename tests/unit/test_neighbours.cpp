@@ -25,11 +25,14 @@ void compare(const std::vector<double>& x, const std::vector<double>& h, std::si
   for (std::size_t i = first; i < last; ++i) {
     std::set<int> expect;
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i) continue;
+      if (j == i)
+        continue;
       double r2 = 0;
-      for (int d = 0; d < D; ++d) r2 += (x[i * D + d] - x[j * D + d]) * (x[i * D + d] - x[j * D + d]);
+      for (int d = 0; d < D; ++d)
+        r2 += (x[i * D + d] - x[j * D + d]) * (x[i * D + d] - x[j * D + d]);
       const double hm = std::max(h[i], h[j]);
-      if (r2 < kappa * kappa * hm * hm) expect.insert(static_cast<int>(j));
+      if (r2 < kappa * kappa * hm * hm)
+        expect.insert(static_cast<int>(j));
     }
     const auto got_span = cl.neighbours(i);
     std::vector<int> got(got_span.begin(), got_span.end());
@@ -45,21 +48,35 @@ template <int D> void random_set(bool variable_h, std::size_t n, unsigned seed) 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   std::vector<double> x(n * D), h(n);
-  for (auto& c : x) c = U(rng);
+  for (auto& c : x)
+    c = U(rng);
   const double h0 = 0.6 * std::pow(1.0 / static_cast<double>(n), 1.0 / D);
-  for (auto& hi : h) hi = variable_h ? h0 * std::pow(10.0, 1.2 * U(rng) - 0.3) : h0;
+  for (auto& hi : h)
+    hi = variable_h ? h0 * std::pow(10.0, 1.2 * U(rng) - 0.3) : h0;
   compare<D>(x, h, 0, n);
   compare<D>(x, h, n / 3, 2 * n / 3); // a rank's block
 }
 
 } // namespace
 
-TEST(Neighbours, Random1D) { random_set<1>(false, 400, 1); }
-TEST(Neighbours, Random2D) { random_set<2>(false, 800, 2); }
-TEST(Neighbours, Random3D) { random_set<3>(false, 1500, 3); }
-TEST(Neighbours, VariableH1D) { random_set<1>(true, 400, 4); }
-TEST(Neighbours, VariableH2D) { random_set<2>(true, 800, 5); }
-TEST(Neighbours, VariableH3D) { random_set<3>(true, 1500, 6); }
+TEST(Neighbours, Random1D) {
+  random_set<1>(false, 400, 1);
+}
+TEST(Neighbours, Random2D) {
+  random_set<2>(false, 800, 2);
+}
+TEST(Neighbours, Random3D) {
+  random_set<3>(false, 1500, 3);
+}
+TEST(Neighbours, VariableH1D) {
+  random_set<1>(true, 400, 4);
+}
+TEST(Neighbours, VariableH2D) {
+  random_set<2>(true, 800, 5);
+}
+TEST(Neighbours, VariableH3D) {
+  random_set<3>(true, 1500, 6);
+}
 
 TEST(Neighbours, Lattice3DCountsMatchTheory) {
   // A cubic lattice with h = 1.3 dx: neighbours within 2.6 dx of an interior point.
@@ -80,7 +97,8 @@ TEST(Neighbours, Lattice3DCountsMatchTheory) {
     for (int b = -3; b <= 3; ++b)
       for (int c = -3; c <= 3; ++c) {
         const int r2 = a * a + b * b + c * c;
-        if (r2 > 0 && r2 < 6.76) ++expect;
+        if (r2 > 0 && r2 < 6.76)
+          ++expect;
       }
   const std::size_t centre = (6 * m + 6) * m + 6;
   EXPECT_EQ(static_cast<int>(cl.neighbours(centre).size()), expect);
@@ -91,11 +109,13 @@ TEST(SpaceFillingCurve, MortonOrderIsAPermutationAndLocal) {
   std::uniform_real_distribution<double> U(0.0, 1.0);
   const std::size_t n = 4096;
   std::vector<double> x(3 * n);
-  for (auto& c : x) c = U(rng);
+  for (auto& c : x)
+    c = U(rng);
   const auto order = shard::neighbour::morton_order(3, x.data(), n);
   std::vector<std::size_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
-  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i);
+  for (std::size_t i = 0; i < n; ++i)
+    ASSERT_EQ(sorted[i], i);
   // Consecutive points along the curve are much closer than random pairs on average.
   double along = 0.0;
   for (std::size_t k = 1; k < n; ++k) {

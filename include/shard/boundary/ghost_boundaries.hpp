@@ -30,10 +30,10 @@ public:
 private:
   struct Image {
     config::BoundaryType type;
-    double n[3];      // reflecting: unit normal
-    double offset;    // reflecting: n.x of the plane
-    int axis;         // periodic
-    double lo, hi;    // periodic
+    double n[3];   // reflecting: unit normal
+    double offset; // reflecting: n.x of the plane
+    int axis;      // periodic
+    double lo, hi; // periodic
   };
   void transform_point(const Image& b, int side, const double* in, double* out) const;
   void transform_vector(const Image& b, const double* in, double* out) const;

@@ -51,20 +51,20 @@ struct SphSection {
 };
 
 struct TimeSection {
-  double cfl = 0.3;            // Courant number, 0 < cfl < 1
-  double force_factor = 0.25;  // dt <= force_factor sqrt(h/|a|)
-  double max_growth = 1.1;     // dt_{n+1} <= max_growth dt_n
-  double dt_initial = 0.0;     // s, 0: from the limits
-  double dt_min = 0.0;         // s, 0: no floor check
+  double cfl = 0.3;           // Courant number, 0 < cfl < 1
+  double force_factor = 0.25; // dt <= force_factor sqrt(h/|a|)
+  double max_growth = 1.1;    // dt_{n+1} <= max_growth dt_n
+  double dt_initial = 0.0;    // s, 0: from the limits
+  double dt_min = 0.0;        // s, 0: no floor check
 };
 
 struct OutputSection {
   std::string dir = "out";
-  std::string basename; // default: the deck file's stem
-  double every = 0.0;   // s between dumps, 0: first and last only
-  std::vector<std::string> fields; // empty: all registered fields
-  std::int64_t progress_every = 100;  // steps between progress lines
-  double progress_seconds = 10.0;     // or seconds of wall clock, whichever first
+  std::string basename;              // default: the deck file's stem
+  double every = 0.0;                // s between dumps, 0: first and last only
+  std::vector<std::string> fields;   // empty: all registered fields
+  std::int64_t progress_every = 100; // steps between progress lines
+  double progress_seconds = 10.0;    // or seconds of wall clock, whichever first
 };
 
 struct EosParameters {
@@ -109,7 +109,7 @@ struct Body {
   Lattice lattice = Lattice::cubic;
   Vec3 velocity{0, 0, 0};
   std::optional<RadialVelocity> radial_velocity;
-  double internal_energy = 0.0; // J/kg
+  double internal_energy = 0.0;  // J/kg
   std::optional<double> density; // kg/m^3, overrides the material density for this body
   double jitter = 0.0;           // fraction of spacing, 0 <= jitter < 0.5
   SourcePosition where;

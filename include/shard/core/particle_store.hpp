@@ -20,8 +20,8 @@ public:
   explicit ParticleStore(int dim);
 
   int dim() const { return dim_; }
-  std::size_t size() const { return n_total_; }   // owned + ghosts
-  std::size_t n_real() const { return n_real_; }  // particles of the problem (not ghosts)
+  std::size_t size() const { return n_total_; }  // owned + ghosts
+  std::size_t n_real() const { return n_real_; } // particles of the problem (not ghosts)
 
   // Resize to n real particles and drop ghosts.
   void resize_real(std::size_t n);

@@ -18,7 +18,8 @@ struct PairViscosity {
 
 inline PairViscosity monaghan_gingold(double vdotx, double r2, double h_ij, double c_ij,
                                       double rho_ij, double alpha, double beta, double eps) {
-  if (vdotx >= 0.0) return {0.0, 0.0};
+  if (vdotx >= 0.0)
+    return {0.0, 0.0};
   const double mu = h_ij * vdotx / (r2 + eps * h_ij * h_ij);
   return {(-alpha * c_ij * mu + beta * mu * mu) / rho_ij, -mu};
 }

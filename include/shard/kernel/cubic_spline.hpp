@@ -10,12 +10,16 @@ namespace shard::kernel {
 template <int D> struct CubicSpline {
   static constexpr double support = 2.0; // in units of h
   static constexpr double sigma() {
-    if constexpr (D == 1) return 2.0 / 3.0;
-    else if constexpr (D == 2) return 10.0 / (7.0 * std::numbers::pi);
-    else return 1.0 / std::numbers::pi;
+    if constexpr (D == 1)
+      return 2.0 / 3.0;
+    else if constexpr (D == 2)
+      return 10.0 / (7.0 * std::numbers::pi);
+    else
+      return 1.0 / std::numbers::pi;
   }
   static constexpr double f(double q) {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    if (q < 1.0)
+      return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
     if (q < 2.0) {
       const double t = 2.0 - q;
       return 0.25 * t * t * t;
@@ -24,7 +28,8 @@ template <int D> struct CubicSpline {
   }
   // df/dq
   static constexpr double df(double q) {
-    if (q < 1.0) return -3.0 * q + 2.25 * q * q;
+    if (q < 1.0)
+      return -3.0 * q + 2.25 * q * q;
     if (q < 2.0) {
       const double t = 2.0 - q;
       return -0.75 * t * t;

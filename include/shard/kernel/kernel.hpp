@@ -10,9 +10,12 @@
 namespace shard::kernel {
 
 template <int D> constexpr double ipow(double x) {
-  if constexpr (D == 1) return x;
-  else if constexpr (D == 2) return x * x;
-  else return x * x * x;
+  if constexpr (D == 1)
+    return x;
+  else if constexpr (D == 2)
+    return x * x;
+  else
+    return x * x * x;
 }
 
 template <class Shape, int D> struct Kernel {

@@ -10,24 +10,33 @@ namespace shard::kernel {
 template <int D> struct WendlandC2 {
   static constexpr double support = 2.0;
   static constexpr double sigma() {
-    if constexpr (D == 1) return 5.0 / 8.0;
-    else if constexpr (D == 2) return 7.0 / (4.0 * std::numbers::pi);
-    else return 21.0 / (16.0 * std::numbers::pi);
+    if constexpr (D == 1)
+      return 5.0 / 8.0;
+    else if constexpr (D == 2)
+      return 7.0 / (4.0 * std::numbers::pi);
+    else
+      return 21.0 / (16.0 * std::numbers::pi);
   }
   static constexpr double f(double q) {
-    if (q >= 2.0) return 0.0;
+    if (q >= 2.0)
+      return 0.0;
     const double s = 0.5 * q;
     const double t = 1.0 - s;
-    if constexpr (D == 1) return t * t * t * (1.0 + 3.0 * s);
-    else return t * t * t * t * (1.0 + 4.0 * s);
+    if constexpr (D == 1)
+      return t * t * t * (1.0 + 3.0 * s);
+    else
+      return t * t * t * t * (1.0 + 4.0 * s);
   }
   static constexpr double df(double q) {
-    if (q >= 2.0) return 0.0;
+    if (q >= 2.0)
+      return 0.0;
     const double s = 0.5 * q;
     const double t = 1.0 - s;
     // d/dq = 1/2 d/ds
-    if constexpr (D == 1) return 0.5 * (-12.0 * s * t * t);
-    else return 0.5 * (-20.0 * s * t * t * t);
+    if constexpr (D == 1)
+      return 0.5 * (-12.0 * s * t * t);
+    else
+      return 0.5 * (-20.0 * s * t * t * t);
   }
 };
 

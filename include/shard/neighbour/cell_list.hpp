@@ -3,10 +3,11 @@
 // neighbours when r_ij < kappa max(h_i, h_j) (gather-scatter), which keeps pair forces built on
 // the symmetrised kernel gradient equal and opposite for variable h.
 //
-// Cells have the size kappa h_median. A particle whose support fits in one cell finds all its
-// partners in the 3^d cells around it. A particle with a larger support ("wide" particle) searches
-// as many cells as its support needs, and scatters itself into the lists of the particles that
-// would not have searched far enough to find it; so the lists are exact for any h distribution.
+// Cells are half the support of the median smoothing length. Each particle searches the cells
+// overlapping the box of its own support; a particle whose support reaches a partner whose box
+// misses it (a partner with a smaller h) scatters itself into that partner's list. The lists are
+// exact for any h distribution and cost little more than a uniform-h search when h varies strongly
+// (shocks, blasts).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -19,8 +20,8 @@ public:
   // Build the neighbour lists of particles [first, last) against all n particles.
   // x: dim interleaved coordinates, h: smoothing lengths, kappa: kernel support in units of h.
   template <int D>
-  void build(const double* x, const double* h, std::size_t n, std::size_t first,
-             std::size_t last, double kappa);
+  void build(const double* x, const double* h, std::size_t n, std::size_t first, std::size_t last,
+             double kappa);
 
   std::span<const std::int32_t> neighbours(std::size_t i) const {
     const std::size_t k = i - first_;
@@ -38,6 +39,9 @@ private:
   std::vector<std::int64_t> cell_of_;   // per particle
   std::vector<std::size_t> cell_start_; // CSR over cells
   std::vector<std::int32_t> cell_members_;
+  std::vector<double> cell_h_min_;
+  std::vector<double> h_scratch_;
+  std::vector<double> x_sorted_, h_sorted_;                      // in cell order
   std::vector<std::pair<std::int32_t, std::int32_t>> scattered_; // (i, wide j) extras
 };
 

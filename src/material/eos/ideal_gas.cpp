@@ -6,7 +6,8 @@
 namespace shard::material {
 
 IdealGas::IdealGas(double gamma) : gamma_(gamma) {
-  if (!(gamma > 1.0)) throw std::invalid_argument("ideal gas: gamma must exceed 1");
+  if (!(gamma > 1.0))
+    throw std::invalid_argument("ideal gas: gamma must exceed 1");
 }
 
 EosState IdealGas::evaluate(double rho, double u) const {

@@ -1,0 +1,51 @@
+# Tests that run under mpirun on several rank counts. mpirun is told to oversubscribe (the CI
+# machine may have fewer cores than ranks) and allowed to run as root.
+set(SHARD_MPI_TEST_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                               OMPI_MCA_rmaps_base_oversubscribe=1)
+
+# Particle output: HDF5 dumps, XDMF index, history.csv.
+add_executable(shard_mpi_io_tests mpi_test_main.cpp test_hdf5_dump.cpp test_xdmf_history.cpp)
+target_link_libraries(shard_mpi_io_tests PRIVATE shard_lib GTest::gtest)
+foreach(ranks 1 2 3)
+  add_test(NAME mpi_io_np${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_io_tests> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(mpi_io_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
+endforeach()
+
+# A sample run for the Python checks of the format and of tools/plot_dump.py.
+add_executable(write_io_sample write_io_sample.cpp)
+target_link_libraries(write_io_sample PRIVATE shard_lib)
+set(SHARD_IO_SAMPLE_DIR ${CMAKE_CURRENT_BINARY_DIR}/io_sample)
+add_test(NAME mpi_io_sample
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe ${MPIEXEC_PREFLAGS}
+                 $<TARGET_FILE:write_io_sample> ${MPIEXEC_POSTFLAGS} ${SHARD_IO_SAMPLE_DIR})
+set_tests_properties(mpi_io_sample PROPERTIES LABELS mpi TIMEOUT 300 FIXTURES_SETUP io_sample
+                     ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
+
+# The plotting tool is for the system Python with h5py, numpy and matplotlib.
+find_program(SHARD_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SHARD_SYSTEM_PYTHON)
+  execute_process(COMMAND ${SHARD_SYSTEM_PYTHON} -c "import h5py, numpy, matplotlib"
+                  RESULT_VARIABLE SHARD_PYTHON_MODULES_MISSING OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(SHARD_SYSTEM_PYTHON AND NOT SHARD_PYTHON_MODULES_MISSING)
+  add_test(NAME mpi_io_sample_check
+           COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_io_sample.py
+                   ${SHARD_IO_SAMPLE_DIR} ${PROJECT_SOURCE_DIR}/tools/plot_dump.py)
+  set_tests_properties(mpi_io_sample_check PROPERTIES LABELS mpi TIMEOUT 300
+                       FIXTURES_REQUIRED io_sample)
+else()
+  message(STATUS "Python 3 with h5py, numpy and matplotlib not found: skipping mpi_io_sample_check")
+endif()
+
+# Where ParaView is installed, check that it really opens the XDMF index.
+find_program(SHARD_PVPYTHON NAMES pvpython)
+if(SHARD_PVPYTHON)
+  add_test(NAME mpi_io_sample_paraview
+           COMMAND ${SHARD_PVPYTHON} --force-offscreen-rendering
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py ${SHARD_IO_SAMPLE_DIR})
+  set_tests_properties(mpi_io_sample_paraview PROPERTIES LABELS mpi TIMEOUT 300
+                       FIXTURES_REQUIRED io_sample)
+endif()
