@@ -35,24 +35,6 @@ template <int D> struct Grid {
   }
 };
 
-// Visit every cell of the box [lo, up] (inclusive cell coordinates).
-template <int D, class F>
-void for_box(const std::array<std::int64_t, D>& lo, const std::array<std::int64_t, D>& up, F&& f) {
-  if constexpr (D == 1) {
-    for (std::int64_t a = lo[0]; a <= up[0]; ++a)
-      f(std::array<std::int64_t, 1>{a});
-  } else if constexpr (D == 2) {
-    for (std::int64_t b = lo[1]; b <= up[1]; ++b)
-      for (std::int64_t a = lo[0]; a <= up[0]; ++a)
-        f(std::array<std::int64_t, 2>{a, b});
-  } else {
-    for (std::int64_t e = lo[2]; e <= up[2]; ++e)
-      for (std::int64_t b = lo[1]; b <= up[1]; ++b)
-        for (std::int64_t a = lo[0]; a <= up[0]; ++a)
-          f(std::array<std::int64_t, 3>{a, b, e});
-  }
-}
-
 // Visit every row of cells along x in the box [lo, up]: f(first cell, last cell), whose members
 // are contiguous in cell order.
 template <int D, class Grid, class F>
@@ -148,12 +130,6 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
       cell_members_[fill[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
   }
 
-  // The smallest smoothing length of the members of each cell.
-  cell_h_min_.assign(static_cast<std::size_t>(ncell), std::numeric_limits<double>::max());
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& hm = cell_h_min_[static_cast<std::size_t>(cell_of_[i])];
-    hm = std::min(hm, h[i]);
-  }
   // The cells a particle searches: those overlapping the box [x - kappa h, x + kappa h].
   auto search_box = [&](const double* xi, double hi_, std::array<std::int64_t, D>& lo,
                         std::array<std::int64_t, D>& up) {
@@ -166,52 +142,6 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
     up = g.coords(b);
   };
 
-  // Scatter: particle j reaches every i within kappa h_j, but i finds j itself only when j's
-  // cell lies in i's search box, which is certain when h_i >= h_j. So j scatters itself to the
-  // partners with smaller h whose box misses its cell.
-  for (std::size_t j = 0; j < n; ++j) {
-    const auto cj = g.coords(x + j * D);
-    const double hj = h[j];
-    const double rj2 = kappa * kappa * hj * hj;
-    std::array<std::int64_t, D> lo, up;
-    search_box(x + j * D, hj, lo, up);
-    for_box<D>(lo, up, [&](const std::array<std::int64_t, D>& c) {
-      const auto k = static_cast<std::size_t>(g.index(c));
-      const double hmin = cell_h_min_[k];
-      if (hmin >= hj)
-        return;
-      // Members whose support box holds x_j find j themselves: skip the cell when even its
-      // farthest point (Chebyshev distance) is within kappa h_min of x_j.
-      double far = 0.0;
-      for (int d = 0; d < D; ++d) {
-        const double a = g.lo[d] + static_cast<double>(c[d]) * g.size;
-        far = std::max({far, std::abs(x[j * D + d] - a), std::abs(a + g.size - x[j * D + d])});
-      }
-      if (far <= kappa * hmin)
-        return;
-      for (std::size_t m = cell_start_[k]; m < cell_start_[k + 1]; ++m) {
-        const auto i = static_cast<std::size_t>(cell_members_[m]);
-        if (i < first || i >= last || h[i] >= hj)
-          continue;
-        double cheb = 0.0;
-        for (int d = 0; d < D; ++d)
-          cheb = std::max(cheb, std::abs(x[i * D + d] - x[j * D + d]));
-        if (cheb <= kappa * h[i])
-          continue;
-        if (dist2<D>(x + i * D, x + j * D) >= rj2)
-          continue;
-        std::array<std::int64_t, D> li, ui;
-        search_box(x + i * D, h[i], li, ui);
-        bool seen = true;
-        for (int d = 0; d < D; ++d)
-          seen = seen && cj[d] >= li[d] && cj[d] <= ui[d];
-        if (!seen)
-          scattered_.emplace_back(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
-      }
-    });
-  }
-  std::sort(scattered_.begin(), scattered_.end());
-
   // Positions and smoothing lengths in cell order, so that a row of cells is one contiguous run.
   x_sorted_.resize(n * D);
   h_sorted_.resize(n);
@@ -222,28 +152,90 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
     h_sorted_[m] = h[j];
   }
 
-  // Gather: each particle searches the cells its own support needs.
-  std::size_t extra = 0;
+  // The bounding box of the listed particles: only particles whose support reaches it can
+  // be partners that a listed particle's own search misses.
+  std::array<double, D> own_lo, own_hi;
+  for (int d = 0; d < D; ++d) {
+    own_lo[d] = std::numeric_limits<double>::max();
+    own_hi[d] = std::numeric_limits<double>::lowest();
+  }
+  for (std::size_t i = first; i < last; ++i)
+    for (int d = 0; d < D; ++d) {
+      own_lo[d] = std::min(own_lo[d], x[i * D + d]);
+      own_hi[d] = std::max(own_hi[d], x[i * D + d]);
+    }
+
+  // One search per particle: a listed particle i keeps every j in its box with
+  // r < kappa max(h_i, h_j). Any particle j (listed or not) also hands itself to each listed
+  // partner i it reaches (r < kappa h_j) whose own box misses j's cell: that only happens when
+  // |x_i - x_j| exceeds kappa h_i along some axis.
   const double k2 = kappa * kappa;
-  for (std::size_t i = first; i < last; ++i) {
-    const double hi_ = h[i];
-    const double* xi = x + i * D;
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool listed = j >= first && j < last;
+    const double hj = h[j];
+    const double* xj = x + j * D;
+    if (!listed) {
+      bool reaches = true;
+      for (int d = 0; d < D; ++d)
+        reaches = reaches && xj[d] + kappa * hj >= own_lo[d] && xj[d] - kappa * hj <= own_hi[d];
+      if (!reaches)
+        continue;
+    }
     std::array<std::int64_t, D> lo, up;
-    search_box(xi, hi_, lo, up);
+    search_box(xj, hj, lo, up);
+    const auto cj = g.coords(xj);
     for_rows<D>(g, lo, up, [&](std::int64_t k0, std::int64_t k1) {
       const std::size_t m1 = cell_start_[static_cast<std::size_t>(k1) + 1];
       for (std::size_t m = cell_start_[static_cast<std::size_t>(k0)]; m < m1; ++m) {
-        const double hmax = std::max(hi_, h_sorted_[m]);
-        if (dist2<D>(xi, x_sorted_.data() + m * D) < k2 * hmax * hmax) {
-          const std::int32_t j = cell_members_[m];
-          if (static_cast<std::size_t>(j) != i)
-            list_.push_back(j);
-        }
+        const double hm = h_sorted_[m];
+        const double* xm = x_sorted_.data() + m * D;
+        const double r2 = dist2<D>(xj, xm);
+        const double hmax = std::max(hj, hm);
+        if (r2 >= k2 * hmax * hmax)
+          continue;
+        const std::int32_t i = cell_members_[m];
+        if (static_cast<std::size_t>(i) == j)
+          continue;
+        if (listed)
+          list_.push_back(i);
+        // Hand j to i when i's own search misses it.
+        if (hm >= hj || static_cast<std::size_t>(i) < first || static_cast<std::size_t>(i) >= last)
+          continue;
+        double cheb = 0.0;
+        for (int d = 0; d < D; ++d)
+          cheb = std::max(cheb, std::abs(xm[d] - xj[d]));
+        if (cheb <= kappa * hm)
+          continue;
+        std::array<std::int64_t, D> li, ui;
+        search_box(xm, hm, li, ui);
+        bool seen = true;
+        for (int d = 0; d < D; ++d)
+          seen = seen && cj[d] >= li[d] && cj[d] <= ui[d];
+        if (!seen)
+          scattered_.emplace_back(i, static_cast<std::int32_t>(j));
       }
     });
-    while (extra < scattered_.size() && static_cast<std::size_t>(scattered_[extra].first) == i)
-      list_.push_back(scattered_[extra++].second);
-    offset_[i - first + 1] = list_.size();
+    if (listed)
+      offset_[j - first + 1] = list_.size();
+  }
+
+  // Merge the handed-over partners into the lists.
+  if (!scattered_.empty()) {
+    std::sort(scattered_.begin(), scattered_.end());
+    merged_.clear();
+    merged_.reserve(list_.size() + scattered_.size());
+    merged_offset_.assign(offset_.size(), 0);
+    std::size_t e = 0;
+    for (std::size_t k = 0; k + first < last; ++k) {
+      merged_offset_[k] = merged_.size();
+      merged_.insert(merged_.end(), list_.begin() + static_cast<std::ptrdiff_t>(offset_[k]),
+                     list_.begin() + static_cast<std::ptrdiff_t>(offset_[k + 1]));
+      while (e < scattered_.size() && static_cast<std::size_t>(scattered_[e].first) == k + first)
+        merged_.push_back(scattered_[e++].second);
+    }
+    merged_offset_[last - first] = merged_.size();
+    list_.swap(merged_);
+    offset_.swap(merged_offset_);
   }
 }
 

@@ -5,9 +5,9 @@
 //
 // Cells are half the support of the median smoothing length. Each particle searches the cells
 // overlapping the box of its own support; a particle whose support reaches a partner whose box
-// misses it (a partner with a smaller h) scatters itself into that partner's list. The lists are
-// exact for any h distribution and cost little more than a uniform-h search when h varies strongly
-// (shocks, blasts).
+// misses it (a partner with a smaller h) hands itself to that partner's list in the same pass. The
+// lists are exact for any h distribution and cost little more than a uniform-h search when h varies
+// strongly (shocks, blasts).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -39,9 +39,10 @@ private:
   std::vector<std::int64_t> cell_of_;   // per particle
   std::vector<std::size_t> cell_start_; // CSR over cells
   std::vector<std::int32_t> cell_members_;
-  std::vector<double> cell_h_min_;
   std::vector<double> h_scratch_;
-  std::vector<double> x_sorted_, h_sorted_;                      // in cell order
+  std::vector<double> x_sorted_, h_sorted_; // in cell order
+  std::vector<std::int32_t> merged_;
+  std::vector<std::size_t> merged_offset_;
   std::vector<std::pair<std::int32_t, std::int32_t>> scattered_; // (i, wide j) extras
 };
 
