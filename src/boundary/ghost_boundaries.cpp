@@ -121,6 +121,19 @@ void GhostBoundaries::refresh(core::ParticleStore& s,
   }
 }
 
+void GhostBoundaries::follow_sources(core::ParticleStore& s,
+                                     const std::vector<std::vector<double>*>& scalars,
+                                     const std::vector<std::vector<double>*>& vectors) const {
+  const auto D = static_cast<std::size_t>(dim_);
+  for (std::size_t k = 0; k < source_.size(); ++k) {
+    const std::size_t g = s.n_real() + k;
+    const std::size_t src = source_[k];
+    const Image& im = planes_[static_cast<std::size_t>(boundary_[k])];
+    transform_point(im, side_[k], &s.x[src * D], &s.x[g * D]);
+  }
+  refresh(s, scalars, vectors);
+}
+
 void GhostBoundaries::wrap_periodic(core::ParticleStore& s) const {
   const auto D = static_cast<std::size_t>(dim_);
   for (const Image& im : planes_) {

@@ -18,6 +18,7 @@ void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool su
     double rho = m[i] * K::w(0.0, hi);
     double div = 0.0;
     double curl[3] = {0.0, 0.0, 0.0};
+    int inside = 0;
     for (const std::int32_t jj : nl.neighbours(i)) {
       const auto j = static_cast<std::size_t>(jj);
       double dx[D], dv[D];
@@ -31,6 +32,7 @@ void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool su
       if (r >= K::support * hi)
         continue; // gather: only j inside i's own support
       rho += m[j] * K::w(r, hi);
+      ++inside;
       if (r == 0.0)
         continue;
       const double g = m[j] * K::dw_dr(r, hi) / r; // grad_i W = g x_ij / m_j
@@ -51,7 +53,7 @@ void density_sums(core::ParticleStore& s, const neighbour::CellList& nl, bool su
     const double rho_i = s.rho[i];
     s.div_v[i] = div / rho_i;
     s.curl_v[i] = std::sqrt(curl[0] * curl[0] + curl[1] * curl[1] + curl[2] * curl[2]) / rho_i;
-    s.neighbours[i] = static_cast<double>(nl.neighbours(i).size());
+    s.neighbours[i] = static_cast<double>(inside);
   }
 }
 

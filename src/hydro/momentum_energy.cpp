@@ -42,8 +42,11 @@ double momentum_energy(core::ParticleStore& s, const neighbour::CellList& nl,
       }
       if (r2 == 0.0)
         continue;
-      const double r = std::sqrt(r2);
       const double hj = h[j];
+      const double reach = K::support * std::max(hi, hj);
+      if (r2 >= reach * reach)
+        continue; // in the list's skin only
+      const double r = std::sqrt(r2);
       // gW_ij = g x_ij
       const double g = 0.5 * (K::dw_dr(r, hi) + K::dw_dr(r, hj)) / r;
       double visc = 0.0;

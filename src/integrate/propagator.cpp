@@ -17,8 +17,8 @@ namespace shard::integrate {
 
 namespace {
 
-// Reorder along the space-filling curve every this many evaluations.
-constexpr int sort_interval = 10;
+// Neighbour-list skin, as a fraction of the support.
+constexpr double skin = 0.1;
 
 class Timer {
 public:
@@ -98,6 +98,47 @@ private:
     }
   }
 
+  // Neighbour lists (and ghosts) hold the pairs within (1 + skin) of the support, so that they
+  // stay valid for several steps (Verlet lists). They are valid while no pair can have moved
+  // from beyond the skin into the support: 2 max|x - x_build| <= kappa h_min (skin - growth),
+  // with growth the largest relative increase of h since the build.
+  bool lists_valid() const {
+    if (!built_)
+      return false;
+    const std::size_t n = s_.n_real();
+    double d2max = 0.0, growth = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double d2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        const double t = s_.x[i * D + d] - x_build_[i * D + d];
+        d2 += t * t;
+      }
+      d2max = std::max(d2max, d2);
+      growth = std::max(growth, s_.h[i] / h_build_[i] - 1.0);
+    }
+    return 2.0 * std::sqrt(d2max) <= kappa * h_build_min_ * (skin - growth);
+  }
+
+  void build_lists() {
+    const std::size_t n = s_.n_real();
+    ghosts_.wrap_periodic(s_);
+    s_.permute_real(neighbour::morton_order(D, s_.x.data(), n));
+    dom_.partition(n);
+    double hmax = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      hmax = std::max(hmax, s_.h[i]);
+    ghosts_.generate(s_, kappa * (1.0 + skin) * hmax);
+    h_search_.resize(s_.size());
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      h_search_[i] = (1.0 + skin) * s_.h[i];
+    nl_.build<D>(s_.x.data(), h_search_.data(), s_.size(), dom_.first(), dom_.last(), kappa);
+    x_build_.assign(s_.x.begin(), s_.x.begin() + static_cast<std::ptrdiff_t>(n * D));
+    h_build_.assign(s_.h.begin(), s_.h.begin() + static_cast<std::ptrdiff_t>(n));
+    h_build_min_ = *std::min_element(h_build_.begin(), h_build_.end());
+    built_ = true;
+    ++builds_;
+  }
+
   // Rates at the current (predicted) state.
   double evaluate() {
     const std::size_t n = s_.n_real();
@@ -106,15 +147,10 @@ private:
       // Smoothing length from density: h = eta (m / rho)^(1/d).
       for (std::size_t i = 0; i < n; ++i)
         s_.h[i] = cfg_.sph.h_over_dx * std::pow(s_.m[i] / s_.rho[i], 1.0 / D);
-      ghosts_.wrap_periodic(s_);
-      if (evaluations_++ % sort_interval == 0)
-        s_.permute_real(neighbour::morton_order(D, s_.x.data(), n));
-      dom_.partition(n);
-      double hmax = 0.0;
-      for (std::size_t i = 0; i < n; ++i)
-        hmax = std::max(hmax, s_.h[i]);
-      ghosts_.generate(s_, kappa * hmax);
-      nl_.build<D>(s_.x.data(), s_.h.data(), s_.size(), dom_.first(), dom_.last(), kappa);
+      if (lists_valid())
+        ghosts_.follow_sources(s_, {&s_.h}, {&s_.v});
+      else
+        build_lists();
     }
     {
       Timer t(times_.density);
@@ -159,7 +195,10 @@ private:
   hydro::ForceParameters params_;
   neighbour::CellList nl_;
   PhaseTimes times_;
-  long evaluations_ = 0;
+  std::vector<double> x_build_, h_build_, h_search_;
+  double h_build_min_ = 0.0;
+  bool built_ = false;
+  long builds_ = 0;
 };
 
 template <int D>

@@ -24,6 +24,10 @@ public:
   // Copy the given fields from the sources again (after a stage changed them).
   void refresh(core::ParticleStore& s, const std::vector<std::vector<double>*>& scalars,
                const std::vector<std::vector<double>*>& vectors) const;
+  // Move the ghosts with their sources (positions as points) and copy the given fields again;
+  // the ghost set itself is kept (between neighbour-list builds).
+  void follow_sources(core::ParticleStore& s, const std::vector<std::vector<double>*>& scalars,
+                      const std::vector<std::vector<double>*>& vectors) const;
   // Wrap real particles that left a periodic box back into it.
   void wrap_periodic(core::ParticleStore& s) const;
 
