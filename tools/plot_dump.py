@@ -58,6 +58,9 @@ def load(path):
         attrs = handle.attrs
         if text(attrs.get("format", "")) != FORMAT_NAME:
             raise DumpError(f"{path}: not a Shard dump (no format = '{FORMAT_NAME}' attribute)")
+        for name in ("time", "step", "dimension"):
+            if name not in attrs:
+                raise DumpError(f"{path}: the attribute '{name}' is missing")
         dump = {
             "path": path,
             "time": float(attrs["time"]),
@@ -199,8 +202,9 @@ class Sedov:
         lam = np.asarray(r, dtype=float) / radius
         inside = lam <= 1.0
         rho = np.where(inside, rho0 * (g + 1) / (g - 1) * np.interp(lam, self.lam, self.g), rho0)
+        post_shock_pressure = 2.0 / (g + 1) * rho0 * speed**2
         v = np.where(inside, 2.0 / (g + 1) * speed * np.interp(lam, self.lam, self.f), 0.0)
-        p = np.where(inside, 2.0 / (g + 1) * rho0 * speed**2 * np.interp(lam, self.lam, self.h), 0.0)
+        p = np.where(inside, post_shock_pressure * np.interp(lam, self.lam, self.h), 0.0)
         return rho, v, p
 
 
@@ -236,6 +240,8 @@ def slab(dump, width):
     """Particles within the slab |z - z0| < width of a 3D dump."""
     z = dump["positions"][:, 2]
     z0 = 0.5 * (z.min() + z.max())
+    if abs(z0) <= 1e-12 * max(np.ptp(z), np.finfo(float).tiny):
+        z0 = 0.0
     if width is None:
         h = dump["datasets"].get("h")
         if h is not None and np.ndim(h) == 1 and len(h) > 0:
@@ -271,7 +277,7 @@ def plot(dump, args):
         summary.append(f"{value_label}: no particles")
 
     figure, axes = plt.subplots(figsize=(7.0, 5.5), dpi=120)
-    point = max(0.5, min(20.0, 4000.0 / max(dump["n"], 1)))
+    point = float(np.clip(3000.0 / max(dump["n"], 1), 0.5, 12.0))
     title = f"{dump['title']}  t = {dump['time']:.6g} s, step {dump['step']}"
     if center is not None:
         radius = np.linalg.norm(positions - center, axis=1)
@@ -299,9 +305,11 @@ def plot(dump, args):
                 title += "\nprojection (the slice is empty)"
         elif dump["dimension"] == 3:
             title += "\nprojection along z"
+        # Draw high values last so features stay visible; size markers to roughly tile the axes.
         order = np.argsort(values[chosen], kind="stable")
         xs, ys = positions[chosen, 0][order], positions[chosen, 1][order]
-        image = axes.scatter(xs, ys, c=values[chosen][order], s=point, cmap="viridis",
+        tile = float(np.clip(0.8 * (330.0 / math.sqrt(max(len(xs), 1))) ** 2, 0.2, 150.0))
+        image = axes.scatter(xs, ys, c=values[chosen][order], s=tile, cmap="viridis",
                              linewidths=0)
         figure.colorbar(image, ax=axes, label=value_label)
         axes.set_aspect("equal")
@@ -336,12 +344,11 @@ def main(argv=None):
         args.out = f"{stem}_{args.field.replace(':', '_')}.png"
     try:
         plot(load(args.dump), args)
-    except (DumpError, KeyError) as error:
-        message = error.args[0] if isinstance(error, DumpError) else f"missing {error}"
-        print(f"plot_dump.py: {message}", file=sys.stderr)
-        return 1
-    except OSError as error:
+    except (DumpError, OSError) as error:
         print(f"plot_dump.py: {error}", file=sys.stderr)
+        return 1
+    except ImportError as error:
+        print(f"plot_dump.py: needs h5py, numpy and matplotlib ({error})", file=sys.stderr)
         return 1
     return 0
 

@@ -1,5 +1,6 @@
 // shard-bench: times the phases of a step on a fixed problem, the 3D Sedov blast on a 50^3
-// lattice for 20 steps, and prints particle-steps per second per core.
+// lattice for 20 steps (writing a dump at the first and the last step), and prints
+// particle-steps per second per core.
 #include <mpi.h>
 
 #include <CLI/CLI.hpp>
@@ -10,7 +11,8 @@
 
 namespace {
 
-std::string sedov_deck(int n, int steps, const std::string& kernel, double eta) {
+std::string sedov_deck(int n, int steps, const std::string& kernel, double eta,
+                       const std::string& dir) {
   const double dx = 1.0 / n;
   char buf[2048];
   std::snprintf(buf, sizeof buf, R"([run]
@@ -18,6 +20,9 @@ title = "shard-bench: 3D Sedov, %d^3 particles"
 geometry = "3d"
 end_time = 1.0
 max_steps = %d
+
+[output]
+dir = "%s"
 
 [sph]
 kernel = "%s"
@@ -39,7 +44,7 @@ center = [0.0, 0.0, 0.0]
 radius = %.17g
 energy = 1.0
 )",
-                n, steps, kernel.c_str(), eta, dx, 2.0 * dx);
+                n, steps, dir.c_str(), kernel.c_str(), eta, dx, 2.0 * dx);
   return buf;
 }
 
@@ -54,10 +59,12 @@ int main(int argc, char** argv) {
   int n = 50, steps = 20;
   double eta = 1.3;
   std::string kernel = "cubic-spline";
+  std::string dir = "shard-bench-out";
   app.add_option("-n,--lattice", n, "particles per side")->check(CLI::Range(4, 400));
   app.add_option("-s,--steps", steps, "steps")->check(CLI::Range(1, 100000));
   app.add_option("-k,--kernel", kernel, "kernel");
   app.add_option("--h-over-dx", eta, "h over dx");
+  app.add_option("-o,--output", dir, "directory for the two dumps (first and last step)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -67,18 +74,21 @@ int main(int argc, char** argv) {
   }
   int code = 0;
   try {
-    auto cfg = shard::config::parse_deck(sedov_deck(n, steps, kernel, eta), "shard-bench.toml");
+    auto cfg =
+        shard::config::parse_deck(sedov_deck(n, steps, kernel, eta, dir), "shard-bench.toml");
     shard::app::RunOptions opt;
-    opt.write_output = false;
     opt.progress = false;
+    opt.force = true;
     shard::app::Simulation sim(std::move(cfg), MPI_COMM_WORLD, opt);
     const auto s = sim.run();
+    double local[2] = {static_cast<double>(sim.store().n_real()), 0.0};
+    for (std::size_t i = 0; i < sim.store().n_real(); ++i)
+      local[1] += sim.store().neighbours[i];
+    double global[2] = {0.0, 0.0};
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    const double np = global[0], nb = global[1];
     if (rank == 0) {
       const auto& p = s.phases;
-      const double np = static_cast<double>(sim.store().n_real());
-      double nb = 0;
-      for (std::size_t i = 0; i < sim.store().n_real(); ++i)
-        nb += sim.store().neighbours[i];
       std::printf("shard-bench: 3D Sedov %d^3 = %.0f particles, %lld steps, %d rank(s), %s, "
                   "h/dx %.2f, mean neighbours %.1f\n",
                   n, np, static_cast<long long>(s.steps), size, kernel.c_str(), eta, nb / np);
@@ -95,7 +105,10 @@ int main(int argc, char** argv) {
       line("forces", p.forces);
       line("update", p.update);
       line("communication", p.communication);
-      line("io", 0.0);
+      line("io", s.io_seconds);
+      line("  (partition)", p.partition);
+      std::printf("  %ld neighbour-list builds, %ld repartitions\n", s.neighbour_builds,
+                  s.repartitions);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shard-bench: %s\n", e.what());

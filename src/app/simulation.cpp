@@ -80,6 +80,7 @@ Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
     : cfg_(std::move(cfg)), options_(options), domain_(comm),
       store_(config::dimension(cfg_.run.geometry)) {
   setup::build_particles(cfg_, store_);
+  domain_.distribute_initial(store_);
   propagator_ = integrate::make_propagator(cfg_, store_, domain_);
   if (options_.write_output) {
     output_ = std::make_shared<Output>();
@@ -99,8 +100,9 @@ Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
 void Simulation::write_dump(double time, std::int64_t step) {
   if (!output_)
     return;
-  const std::size_t first = domain_.first(), last = domain_.last();
-  const std::size_t n_local = last - first;
+  const double t0 = MPI_Wtime();
+  const std::size_t first = 0;
+  const std::size_t n_local = store_.n_real();
   std::vector<io::FieldView> views;
   std::vector<io::IntFieldView> ints;
   for (const auto& name : output_->fields) {
@@ -123,12 +125,24 @@ void Simulation::write_dump(double time, std::int64_t step) {
   char name[64];
   std::snprintf(name, sizeof name, "_%04d.h5", output_->dumps);
   const std::string file = output_->basename + name;
-  const auto n_global = static_cast<std::int64_t>(store_.n_real());
+  const std::int64_t n_global = domain_.sum(static_cast<std::int64_t>(n_local));
   io::write_dump(domain_.comm(), (fs::path(output_->dir) / file).string(), header, n_global,
                  std::span<const std::int64_t>(store_.id.data() + first, n_local), views, ints);
   output_->xdmf->add(io::xdmf_entry(file, header, n_global, views, ints));
   ++output_->dumps;
-  (void)n_local;
+  io_seconds_ += MPI_Wtime() - t0;
+}
+
+analysis::Totals Simulation::global_totals() const {
+  const auto t = analysis::totals(store_);
+  analysis::Totals g;
+  g.mass = domain_.sum(t.mass);
+  for (std::size_t d = 0; d < 3; ++d)
+    g.momentum[d] = domain_.sum(t.momentum[d]);
+  g.momentum_scale = domain_.sum(t.momentum_scale);
+  g.kinetic = domain_.sum(t.kinetic);
+  g.internal = domain_.sum(t.internal);
+  return g;
 }
 
 RunSummary Simulation::run() {
@@ -140,30 +154,33 @@ RunSummary Simulation::run() {
   double dt = propagator_->initialise();
   if (cfg_.time.dt_initial > 0.0)
     dt = std::min(dt, cfg_.time.dt_initial);
-  sum.initial = analysis::totals(store_);
+  sum.initial = global_totals();
   const double E0 = sum.initial.total();
   const bool root = domain_.is_root() && options_.progress;
+  const std::int64_t n_global = domain_.sum(static_cast<std::int64_t>(store_.n_real()));
 
   auto history_row = [&](std::int64_t step, double t, double dt_now) {
     if (!output_)
       return;
-    const auto tot = analysis::totals(store_);
+    const auto tot = global_totals();
     io::HistoryRow row;
     row.step = step;
     row.time = t;
     row.dt = dt_now;
-    row.n_particles = static_cast<std::int64_t>(store_.n_real());
+    row.n_particles = n_global;
     row.mass = tot.mass;
     row.momentum = tot.momentum;
     row.kinetic_energy = tot.kinetic;
     row.internal_energy = tot.internal;
+    const double t0 = MPI_Wtime();
     output_->history->write(row);
+    io_seconds_ += MPI_Wtime() - t0;
   };
 
   if (root)
-    std::cout << "shard " << shard::version_string << ": " << cfg_.run.title << "\n  "
-              << store_.n_real() << " particles, " << store_.dim() << "D, " << domain_.size()
-              << " rank(s), end time " << cfg_.run.end_time << " s\n";
+    std::cout << "shard " << shard::version_string << ": " << cfg_.run.title << "\n  " << n_global
+              << " particles, " << store_.dim() << "D, " << domain_.size() << " rank(s), end time "
+              << cfg_.run.end_time << " s\n";
 
   double t = 0.0;
   std::int64_t step = 0;
@@ -199,18 +216,24 @@ RunSummary Simulation::run() {
       while (next_dump <= t + tiny)
         next_dump += every > 0.0 ? every : end;
     }
-    const double w = wall();
-    if (root && (step - last_progress_step >= cfg_.output.progress_every ||
-                 w - last_progress_wall >= cfg_.output.progress_seconds)) {
-      const auto tot = analysis::totals(store_);
+    // Every rank takes the same decision (rank 0's clock), since totals are collective.
+    double w = wall();
+    MPI_Bcast(&w, 1, MPI_DOUBLE, 0, domain_.comm());
+    if (options_.progress && (step - last_progress_step >= cfg_.output.progress_every ||
+                              w - last_progress_wall >= cfg_.output.progress_seconds)) {
+      const auto tot = global_totals();
+      const auto ph = propagator_->times();
       const double left = t > 0 ? w * (end - t) / t : 0.0;
-      char line[256];
+      char line[320];
       std::snprintf(line, sizeof line,
-                    "step %7lld  t %.4e s  dt %.3e s  N %zu  wall %s  left ~%s  dE/E %.2e\n",
-                    static_cast<long long>(step), t, dt, store_.n_real(), format_seconds(w).c_str(),
-                    format_seconds(left).c_str(),
-                    E0 != 0.0 ? (tot.total() - E0) / std::abs(E0) : 0.0);
-      std::cout << line << std::flush;
+                    "step %7lld  t %.4e s  dt %.3e s  N %lld  wall %s  left ~%s  dE/E %.2e  "
+                    "imbalance %.1f%%  comm %.1f%%\n",
+                    static_cast<long long>(step), t, dt, static_cast<long long>(n_global),
+                    format_seconds(w).c_str(), format_seconds(left).c_str(),
+                    E0 != 0.0 ? (tot.total() - E0) / std::abs(E0) : 0.0,
+                    100.0 * propagator_->imbalance(), w > 0 ? 100.0 * ph.communication / w : 0.0);
+      if (domain_.is_root())
+        std::cout << line << std::flush;
       last_progress_wall = w;
       last_progress_step = step;
     }
@@ -222,7 +245,7 @@ RunSummary Simulation::run() {
   sum.steps = step;
   sum.time = t;
   sum.wall_seconds = wall();
-  sum.final = analysis::totals(store_);
+  sum.final = global_totals();
   sum.energy_error = E0 != 0.0 ? std::abs(sum.final.total() - E0) / std::abs(E0) : 0.0;
   double dp = 0.0;
   for (int d = 0; d < 3; ++d) {
@@ -234,20 +257,26 @@ RunSummary Simulation::run() {
   sum.momentum_error = pscale > 0 ? std::sqrt(dp) / pscale : 0.0;
   sum.phases = propagator_->times();
   sum.dumps = output_ ? output_->dumps : 0;
+  sum.neighbour_builds = propagator_->neighbour_builds();
+  sum.repartitions = propagator_->repartitions();
+  sum.io_seconds = io_seconds_;
   sum.particle_steps_per_second =
       sum.wall_seconds > 0
-          ? static_cast<double>(store_.n_real()) * static_cast<double>(step) / sum.wall_seconds
+          ? static_cast<double>(n_global) * static_cast<double>(step) / sum.wall_seconds
           : 0.0;
   if (root) {
     const auto& ph = sum.phases;
     std::printf("done: %lld steps to t = %.6e s in %s (%.3e particle-steps/s on %d rank(s))\n"
                 "  energy error %.3e, momentum error %.3e, %d dump(s) in %s\n"
-                "  phases (rank 0): neighbours %.2fs, density %.2fs, eos %.2fs, forces %.2fs, "
-                "update %.2fs, communication %.2fs\n",
+                "  phases (rank 0): neighbours %.2fs (of which partitioning %.2fs), density %.2fs, "
+                "eos %.2fs, forces %.2fs, update %.2fs, communication %.2fs\n"
+                "  %ld neighbour-list builds, %ld repartitions, final load imbalance %.1f%%\n",
                 static_cast<long long>(step), t, format_seconds(sum.wall_seconds).c_str(),
                 sum.particle_steps_per_second, domain_.size(), sum.energy_error, sum.momentum_error,
-                sum.dumps, output_ ? output_->dir.c_str() : "-", ph.neighbours, ph.density, ph.eos,
-                ph.forces, ph.update, ph.communication);
+                sum.dumps, output_ ? output_->dir.c_str() : "-", ph.neighbours, ph.partition,
+                ph.density, ph.eos, ph.forces, ph.update, ph.communication,
+                propagator_->neighbour_builds(), propagator_->repartitions(),
+                100.0 * propagator_->imbalance());
     std::fflush(stdout);
   }
   return sum;

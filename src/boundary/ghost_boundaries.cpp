@@ -1,5 +1,9 @@
 #include "shard/boundary/ghost_boundaries.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
 namespace shard::boundary {
 
 GhostBoundaries::GhostBoundaries(const std::vector<config::Boundary>& boundaries, int dim)
@@ -51,7 +55,7 @@ void GhostBoundaries::transform_vector(const Image& b, const double* in, double*
 }
 
 void GhostBoundaries::generate(core::ParticleStore& s, double reach) {
-  s.resize_ghosts(0);
+  base_ = s.size(); // ghosts already present (the remote halo) stay in front
   source_.clear();
   boundary_.clear();
   side_.clear();
@@ -85,10 +89,10 @@ void GhostBoundaries::generate(core::ParticleStore& s, double reach) {
       }
     }
     // Materialise this boundary's ghosts now so that the next boundary images them too.
-    const std::size_t n_ghost_before = n_now - s.n_real();
-    s.resize_ghosts(source_.size());
-    for (std::size_t k = n_ghost_before; k < source_.size(); ++k) {
-      const std::size_t g = s.n_real() + k;
+    const std::size_t made_before = n_now - base_;
+    s.resize_ghosts(base_ - s.n_real() + source_.size());
+    for (std::size_t k = made_before; k < source_.size(); ++k) {
+      const std::size_t g = base_ + k;
       const std::size_t src = source_[k];
       s.id[g] = s.id[src];
       s.material[g] = s.material[src];
@@ -109,9 +113,11 @@ void GhostBoundaries::generate(core::ParticleStore& s, double reach) {
 void GhostBoundaries::refresh(core::ParticleStore& s,
                               const std::vector<std::vector<double>*>& scalars,
                               const std::vector<std::vector<double>*>& vectors) const {
+  if (base_ + source_.size() != s.size())
+    throw std::logic_error("GhostBoundaries::refresh: the store's ghosts changed since generate");
   const auto D = static_cast<std::size_t>(dim_);
   for (std::size_t k = 0; k < source_.size(); ++k) {
-    const std::size_t g = s.n_real() + k;
+    const std::size_t g = base_ + k;
     const std::size_t src = source_[k];
     for (auto* f : scalars)
       (*f)[g] = (*f)[src];
@@ -126,12 +132,48 @@ void GhostBoundaries::follow_sources(core::ParticleStore& s,
                                      const std::vector<std::vector<double>*>& vectors) const {
   const auto D = static_cast<std::size_t>(dim_);
   for (std::size_t k = 0; k < source_.size(); ++k) {
-    const std::size_t g = s.n_real() + k;
+    const std::size_t g = base_ + k;
     const std::size_t src = source_[k];
     const Image& im = planes_[static_cast<std::size_t>(boundary_[k])];
     transform_point(im, side_[k], &s.x[src * D], &s.x[g * D]);
   }
   refresh(s, scalars, vectors);
+}
+
+std::vector<parallel::Box> GhostBoundaries::image_regions(const parallel::Box& box) const {
+  std::vector<parallel::Box> out{box};
+  for (const Image& im : planes_) {
+    const std::size_t n_now = out.size();
+    for (std::size_t r = 0; r < n_now; ++r) {
+      const parallel::Box b = out[r];
+      if (im.type == config::BoundaryType::periodic) {
+        for (const int side : {-1, +1}) {
+          parallel::Box c = b;
+          c.lo[static_cast<std::size_t>(im.axis)] += side * (im.hi - im.lo);
+          c.hi[static_cast<std::size_t>(im.axis)] += side * (im.hi - im.lo);
+          out.push_back(c);
+        }
+        continue;
+      }
+      // Reflecting: the bounding box of the mirrored corners.
+      parallel::Box c;
+      c.lo.fill(std::numeric_limits<double>::max());
+      c.hi.fill(std::numeric_limits<double>::lowest());
+      for (int corner = 0; corner < (1 << dim_); ++corner) {
+        double p[3], q[3];
+        for (int d = 0; d < dim_; ++d)
+          p[d] = (corner >> d & 1) ? b.hi[static_cast<std::size_t>(d)]
+                                   : b.lo[static_cast<std::size_t>(d)];
+        transform_point(im, 0, p, q);
+        for (int d = 0; d < dim_; ++d) {
+          c.lo[static_cast<std::size_t>(d)] = std::min(c.lo[static_cast<std::size_t>(d)], q[d]);
+          c.hi[static_cast<std::size_t>(d)] = std::max(c.hi[static_cast<std::size_t>(d)], q[d]);
+        }
+      }
+      out.push_back(c);
+    }
+  }
+  return out;
 }
 
 void GhostBoundaries::wrap_periodic(core::ParticleStore& s) const {

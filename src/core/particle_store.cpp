@@ -1,5 +1,6 @@
 #include "shard/core/particle_store.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace shard::core {
@@ -30,6 +31,49 @@ ParticleStore::ParticleStore(int dim) : dim_(dim) {
 void ParticleStore::add(const std::string& name, int components, const std::string& unit,
                         std::vector<double>& data) {
   registry_.push_back({name, components, unit, &data});
+  record_doubles_ += static_cast<std::size_t>(components);
+}
+
+void ParticleStore::pack(std::size_t i, std::vector<double>& reals,
+                         std::vector<std::int64_t>& ints) const {
+  for (const auto& f : registry_) {
+    const auto nc = static_cast<std::size_t>(f.components);
+    const double* src = f.data->data() + i * nc;
+    reals.insert(reals.end(), src, src + nc);
+  }
+  ints.push_back(id[i]);
+  ints.push_back(material[i]);
+}
+
+void ParticleStore::unpack(std::size_t i, const double* reals, const std::int64_t* ints) {
+  for (const auto& f : registry_) {
+    const auto nc = static_cast<std::size_t>(f.components);
+    std::copy(reals, reals + nc, f.data->data() + i * nc);
+    reals += nc;
+  }
+  id[i] = ints[0];
+  material[i] = static_cast<std::int32_t>(ints[1]);
+}
+
+void ParticleStore::compact_real(const std::vector<char>& keep) {
+  resize_ghosts(0);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n_real_; ++i) {
+    if (!keep[i])
+      continue;
+    if (k != i) {
+      id[k] = id[i];
+      material[k] = material[i];
+      for (auto& f : registry_) {
+        const auto nc = static_cast<std::size_t>(f.components);
+        std::copy(f.data->begin() + static_cast<std::ptrdiff_t>(i * nc),
+                  f.data->begin() + static_cast<std::ptrdiff_t>((i + 1) * nc),
+                  f.data->begin() + static_cast<std::ptrdiff_t>(k * nc));
+      }
+    }
+    ++k;
+  }
+  resize_real(k);
 }
 
 const FieldInfo* ParticleStore::find(const std::string& name) const {

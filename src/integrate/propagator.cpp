@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
 
 #include "shard/boundary/ghost_boundaries.hpp"
 #include "shard/hydro/sph_equations.hpp"
@@ -19,6 +22,10 @@ namespace {
 
 // Neighbour-list skin, as a fraction of the support.
 constexpr double skin = 0.1;
+// Repartition when the most loaded rank has this much more work than the mean.
+constexpr double rebalance_threshold = 0.1;
+// ... but not more often than every this many neighbour-list builds.
+constexpr long min_builds_between_repartitions = 10;
 
 class Timer {
 public:
@@ -47,7 +54,7 @@ public:
   double initialise() override { return evaluate(); }
 
   double step(double dt) override {
-    const std::size_t n = s_.n_real();
+    std::size_t n = s_.n_real();
     const double half = 0.5 * dt;
     {
       Timer t(times_.update);
@@ -68,6 +75,8 @@ public:
         }
     }
     const double dt_next = evaluate();
+    // The evaluation may have repartitioned: the real particles are now a different set.
+    n = s_.n_real();
     {
       Timer t(times_.update);
       for (std::size_t i = 0; i < n * D; ++i)
@@ -79,11 +88,18 @@ public:
           s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
     }
     equation_of_state();
-    check_state(s_);
+    check_all();
     return std::min(dt_next, cfg_.time.max_growth * dt);
   }
 
-  const PhaseTimes& times() const override { return times_; }
+  PhaseTimes times() const override {
+    PhaseTimes t = times_;
+    t.communication = dom_.communication_seconds();
+    return t;
+  }
+  long neighbour_builds() const override { return builds_; }
+  long repartitions() const override { return repartitions_; }
+  double imbalance() const override { return imbalance_; }
   std::size_t pair_count() const override { return nl_.total_pairs(); }
 
 private:
@@ -116,27 +132,87 @@ private:
       d2max = std::max(d2max, d2);
       growth = std::max(growth, s_.h[i] / h_build_[i] - 1.0);
     }
-    return 2.0 * std::sqrt(d2max) <= kappa * h_build_min_ * (skin - growth);
+    const bool valid = 2.0 * std::sqrt(d2max) <= kappa * h_build_min_ * (skin - growth);
+    return !dom_.any(!valid);
+  }
+
+  // Repartition at the first build and whenever the work (neighbour pairs) of the most loaded
+  // rank exceeds the mean by more than the threshold.
+  void balance() {
+    const std::size_t n = s_.n_real();
+    work_.assign(n, 1.0);
+    if (built_)
+      for (std::size_t i = 0; i < n; ++i)
+        work_[i] += static_cast<double>(nl_.neighbours(i).size());
+    const double mine = std::accumulate(work_.begin(), work_.end(), 0.0);
+    const double total = dom_.sum(mine), most = dom_.max(mine);
+    imbalance_ = total > 0.0 ? most / (total / dom_.size()) - 1.0 : 0.0;
+    // Particles stay with their rank between repartitions; when shear mixes the ranks' particles
+    // their bounding boxes, and so the halos, grow: that also calls for a repartition.
+    const bool halo_grown = 2 * halo_now_ > 3 * halo_at_repartition_ + 32 * dom_.size();
+    const bool due = builds_ - last_repartition_build_ >= min_builds_between_repartitions;
+    if (built_ && (!due || (imbalance_ <= rebalance_threshold && !halo_grown)))
+      return;
+    Timer t(times_.partition);
+    last_repartition_ = dom_.repartition(s_, work_);
+    ++repartitions_;
+    repartitioned_ = true;
+    last_repartition_build_ = builds_;
   }
 
   void build_lists() {
-    const std::size_t n = s_.n_real();
     ghosts_.wrap_periodic(s_);
+    if (dom_.size() > 1)
+      balance();
+    const std::size_t n = s_.n_real();
     s_.permute_real(neighbour::morton_order(D, s_.x.data(), n));
-    dom_.partition(n);
     double hmax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
       hmax = std::max(hmax, s_.h[i]);
-    ghosts_.generate(s_, kappa * (1.0 + skin) * hmax);
+    hmax = dom_.max(hmax);
+    const double reach = kappa * (1.0 + skin) * hmax;
+    // The halo: other ranks' particles within reach of this rank's bounding box or its images.
+    std::vector<parallel::Box> regions;
+    if (n > 0) {
+      parallel::Box box;
+      box.lo.fill(std::numeric_limits<double>::max());
+      box.hi.fill(std::numeric_limits<double>::lowest());
+      for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < D; ++d) {
+          box.lo[d] = std::min(box.lo[d], s_.x[i * D + d] - reach);
+          box.hi[d] = std::max(box.hi[d], s_.x[i * D + d] + reach);
+        }
+      regions = ghosts_.image_regions(box);
+    }
+    dom_.build_halo(s_, regions);
+    halo_now_ = dom_.sum(static_cast<std::int64_t>(dom_.halo_size()));
+    if (repartitioned_)
+      halo_at_repartition_ = halo_now_;
+    repartitioned_ = false;
+    ghosts_.generate(s_, reach);
     h_search_.resize(s_.size());
     for (std::size_t i = 0; i < s_.size(); ++i)
       h_search_[i] = (1.0 + skin) * s_.h[i];
-    nl_.build<D>(s_.x.data(), h_search_.data(), s_.size(), dom_.first(), dom_.last(), kappa);
+    nl_.build<D>(s_.x.data(), h_search_.data(), s_.size(), 0, n, kappa);
     x_build_.assign(s_.x.begin(), s_.x.begin() + static_cast<std::ptrdiff_t>(n * D));
     h_build_.assign(s_.h.begin(), s_.h.begin() + static_cast<std::ptrdiff_t>(n));
-    h_build_min_ = *std::min_element(h_build_.begin(), h_build_.end());
+    h_build_min_ = dom_.min(n > 0 ? *std::min_element(h_build_.begin(), h_build_.end())
+                                  : std::numeric_limits<double>::max());
     built_ = true;
     ++builds_;
+  }
+
+  // A failure on any rank stops every rank with the joined message.
+  void check_all() const {
+    std::string local;
+    try {
+      check_state(s_);
+    } catch (const PhysicsFailure& e) {
+      local = e.what();
+    }
+    const std::string all = dom_.join(local);
+    if (!all.empty())
+      throw PhysicsFailure(all);
   }
 
   // Rates at the current (predicted) state.
@@ -147,43 +223,30 @@ private:
       // Smoothing length from density: h = eta (m / rho)^(1/d).
       for (std::size_t i = 0; i < n; ++i)
         s_.h[i] = cfg_.sph.h_over_dx * std::pow(s_.m[i] / s_.rho[i], 1.0 / D);
-      if (lists_valid())
+      if (lists_valid()) {
+        dom_.update_halo(s_, {{&s_.x, D}, {&s_.v, D}, {&s_.h, 1}});
         ghosts_.follow_sources(s_, {&s_.h}, {&s_.v});
-      else
+      } else {
         build_lists();
+      }
     }
     {
       Timer t(times_.density);
       hydro::density_sums<D, Shape>(s_, nl_, !params_.continuity);
     }
-    {
-      Timer t(times_.communication);
-      if (!params_.continuity)
-        dom_.allgather(s_.rho, 1);
-      dom_.allgather(s_.div_v, 1);
-      dom_.allgather(s_.curl_v, 1);
-      dom_.allgather(s_.neighbours, 1);
-    }
     equation_of_state();
-    check_state(s_);
+    check_all();
+    dom_.update_halo(
+        s_, {{&s_.rho, 1}, {&s_.p, 1}, {&s_.cs, 1}, {&s_.div_v, 1}, {&s_.curl_v, 1}, {&s_.u, 1}});
     ghosts_.refresh(s_, {&s_.rho, &s_.p, &s_.cs, &s_.div_v, &s_.curl_v, &s_.u}, {});
     double dt_courant;
     {
       Timer t(times_.forces);
       dt_courant = hydro::momentum_energy<D, Shape>(s_, nl_, params_);
     }
-    {
-      Timer t(times_.communication);
-      dom_.allgather(s_.a, D);
-      dom_.allgather(s_.du_dt, 1);
-      if (params_.continuity)
-        dom_.allgather(s_.drho_dt, 1);
-      if (params_.xsph > 0.0)
-        dom_.allgather(s_.xsph, D);
-      dt_courant = dom_.min(dt_courant);
-    }
+    dt_courant = dom_.min(dt_courant);
     const double dt_force =
-        force_limited_dt(D, s_.a.data(), s_.h.data(), n, cfg_.time.force_factor);
+        dom_.min(force_limited_dt(D, s_.a.data(), s_.h.data(), n, cfg_.time.force_factor));
     return std::min(dt_courant, dt_force);
   }
 
@@ -197,6 +260,13 @@ private:
   PhaseTimes times_;
   std::vector<double> x_build_, h_build_, h_search_;
   double h_build_min_ = 0.0;
+  std::vector<double> work_;
+  double imbalance_ = 0.0;
+  parallel::RepartitionReport last_repartition_;
+  long repartitions_ = 0;
+  bool repartitioned_ = false;
+  long last_repartition_build_ = 0;
+  std::int64_t halo_now_ = 0, halo_at_repartition_ = 0;
   bool built_ = false;
   long builds_ = 0;
 };

@@ -190,10 +190,11 @@ public:
     }
     const std::int64_t block_start = layout.start(col.rank());
     block_count_ = layout.count(col.rank());
-    col.agree(received == block_count_,
-              "global ids are not each present exactly once (the rows for ids " +
-                  std::to_string(block_start) + ".." + std::to_string(block_start + block_count_) +
-                  " arrived " + std::to_string(received) + " times in total)");
+    const std::string block_ids = "ids " + std::to_string(block_start) + ".." +
+                                  std::to_string(block_start + block_count_ - 1);
+    col.agree(received == block_count_, "global ids are not each present exactly once (" +
+                                            std::to_string(received) + " rows arrived for the " +
+                                            std::to_string(block_count_) + " " + block_ids + ")");
 
     std::vector<std::int64_t> sent(ids.size());
     for (std::size_t k = 0; k < ids.size(); ++k) {
@@ -211,9 +212,8 @@ public:
       seen[slot] = 1;
       slot_[k] = slot;
     }
-    col.agree(unique, "global ids are not each present exactly once (duplicates among ids " +
-                          std::to_string(block_start) + ".." +
-                          std::to_string(block_start + block_count_) + ")");
+    col.agree(unique,
+              "global ids are not each present exactly once (duplicates among " + block_ids + ")");
   }
 
   [[nodiscard]] std::int64_t block_count() const { return block_count_; }
@@ -437,16 +437,16 @@ private:
                               static_cast<hsize_t>(components)};
     const Handle memory_space(H5Screate_simple(rank, block, nullptr), H5Sclose);
     col_.check(memory_space.get(), "cannot create the memory dataspace of '" + name + "'");
+    // Exactly one agreement on every rank, whichever branch it takes.
+    herr_t selected = 0;
     if (count > 0) {
       const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
       const hsize_t extent[2] = {static_cast<hsize_t>(count), static_cast<hsize_t>(components)};
-      col_.check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, extent, nullptr),
-                 "cannot select rows of '" + name + "'");
+      selected = H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, extent, nullptr);
     } else {
-      col_.check(H5Sselect_none(file_space), "cannot clear the selection of '" + name + "'");
-      col_.check(H5Sselect_none(memory_space.get()),
-                 "cannot clear the selection of '" + name + "'");
+      selected = std::min(H5Sselect_none(file_space), H5Sselect_none(memory_space.get()));
     }
+    col_.check(selected, "cannot select rows of '" + name + "'");
     static const double nothing = 0.0;
     col_.check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space, transfer_.get(),
                         count > 0 ? rows : &nothing),
@@ -560,6 +560,11 @@ public:
     check(fapl.get(), "cannot create a file access property list");
     check(H5Pset_fapl_sec2(fapl.get()), "cannot select the POSIX driver");
     check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "cannot set the close degree");
+#if H5_VERSION_GE(1, 10, 7)
+    // Dumps are complete before they get their name, so no lock is needed, and cluster file
+    // systems often refuse one.
+    check(H5Pset_file_locking(fapl.get(), false, true), "cannot disable file locking");
+#endif
     const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
     check(file.get(), "the HDF5 file cannot be opened (truncated or damaged?)");
 
@@ -683,6 +688,8 @@ private:
     if (variable > 0) {
       const Handle memory_type = vlen_utf8_type();
       check(memory_type.get(), "cannot create a string type");
+      check(H5Tset_cset(memory_type.get(), H5Tget_cset(type.get())),
+            std::string("cannot match the character set of attribute '") + name + "'");
       char* text = nullptr;
       check(H5Aread(attribute.get(), memory_type.get(), &text),
             std::string("cannot read attribute '") + name + "'");

@@ -48,58 +48,21 @@ std::string number_type(bool integer) {
   return integer ? R"(NumberType="Int" Precision="4")" : R"(NumberType="Float" Precision="8")";
 }
 
-// Names of the per-component scalars of a field that is neither scalar, vector nor tensor.
-std::vector<std::string> component_names(const XdmfField& field, int dimension) {
-  static const char* axes[] = {"x", "y", "z"};
-  std::vector<std::string> names;
-  if (field.components == dimension) {
-    for (int c = 0; c < dimension; ++c) {
-      names.push_back(field.name + "_" + axes[c]);
-    }
-  } else if (field.components == dimension * dimension) {
-    for (int a = 0; a < dimension; ++a) {
-      for (int b = 0; b < dimension; ++b) {
-        names.push_back(field.name + "_" + axes[a] + axes[b]);
-      }
-    }
-  } else {
-    for (int c = 0; c < field.components; ++c) {
-      names.push_back(field.name + "_" + std::to_string(c));
-    }
-  }
-  return names;
-}
-
+// Scalars, 3-vectors and 3x3 tensors get their XDMF types; anything else (a 2D velocity, a 2D
+// stress) is a Matrix, which ParaView's XDMF readers all load as an array with that many
+// components (the Vector and Tensor types would be padded or misread there).
 void append_attribute(std::string& out, const XdmfDump& dump, const XdmfField& field) {
   const std::string n = std::to_string(dump.n);
-  const std::string source = escaped(dump.file) + ":/" + escaped(field.name);
-  const std::string type = number_type(field.integer);
   const char* kind = field.components == 1   ? "Scalar"
                      : field.components == 3 ? "Vector"
                      : field.components == 9 ? "Tensor"
-                                             : nullptr;
-  if (kind != nullptr) {
-    const std::string dims = field.components == 1 ? n : n + " " + std::to_string(field.components);
-    out += "        <Attribute Name=\"" + escaped(field.name) + "\" AttributeType=\"" + kind +
-           "\" Center=\"Node\">\n";
-    out += "          <DataItem Dimensions=\"" + dims + "\" " + type + " Format=\"HDF\">" + source +
-           "</DataItem>\n";
-    out += "        </Attribute>\n";
-    return;
-  }
-  const std::string columns = std::to_string(field.components);
-  const std::vector<std::string> names = component_names(field, dump.dimension);
-  for (int c = 0; c < field.components; ++c) {
-    out += "        <Attribute Name=\"" + escaped(names[static_cast<std::size_t>(c)]) +
-           "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    out += "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" + n + " 1\" " + type + ">\n";
-    out += "            <DataItem Dimensions=\"3 2\" NumberType=\"Int\" Format=\"XML\">0 " +
-           std::to_string(c) + " 1 1 " + n + " 1</DataItem>\n";
-    out += "            <DataItem Dimensions=\"" + n + " " + columns + "\" " + type +
-           " Format=\"HDF\">" + source + "</DataItem>\n";
-    out += "          </DataItem>\n";
-    out += "        </Attribute>\n";
-  }
+                                             : "Matrix";
+  const std::string dims = field.components == 1 ? n : n + " " + std::to_string(field.components);
+  out += "        <Attribute Name=\"" + escaped(field.name) + "\" AttributeType=\"" + kind +
+         "\" Center=\"Node\">\n";
+  out += "          <DataItem Dimensions=\"" + dims + "\" " + number_type(field.integer) +
+         " Format=\"HDF\">" + escaped(dump.file) + ":/" + escaped(field.name) + "</DataItem>\n";
+  out += "        </Attribute>\n";
 }
 
 void append_grid(std::string& out, const XdmfDump& dump) {
@@ -154,7 +117,7 @@ std::string write_atomically(const std::string& path, const std::string& text) {
 XdmfDump xdmf_entry(const std::string& file, const DumpHeader& header, std::int64_t n_global,
                     const std::vector<FieldView>& fields,
                     const std::vector<IntFieldView>& int_fields) {
-  XdmfDump dump{file, header.time, header.step, n_global, header.dimension, {}};
+  XdmfDump dump{file, header.time, header.step, n_global, {}};
   for (const FieldView& field : fields) {
     dump.fields.push_back({field.name, field.components, false});
   }

@@ -1,57 +1,355 @@
 #include "shard/parallel/domain.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
+#include <string>
+
+#include "shard/parallel/cell_graph_partition.hpp"
 
 namespace shard::parallel {
+
+namespace {
+
+class CommTimer {
+public:
+  explicit CommTimer(double& acc) : acc_(acc), t0_(MPI_Wtime()) {}
+  ~CommTimer() { acc_ += MPI_Wtime() - t0_; }
+  CommTimer(const CommTimer&) = delete;
+  CommTimer& operator=(const CommTimer&) = delete;
+
+private:
+  double& acc_;
+  double t0_;
+};
+
+int checked_int(std::size_t v) {
+  if (v > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::length_error("Domain: message too large for one MPI call");
+  return static_cast<int>(v);
+}
+
+// All-to-all of per-destination buffers; returns what every source sent, concatenated in rank
+// order, and the element count from each source.
+template <class T>
+std::vector<T> all_to_all(MPI_Comm comm, const std::vector<std::vector<T>>& out,
+                          std::vector<int>* counts_in = nullptr) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const auto P = static_cast<std::size_t>(size);
+  std::vector<int> sc(P), rc(P), sd(P), rd(P);
+  std::vector<T> send;
+  for (std::size_t q = 0; q < P; ++q) {
+    sd[q] = checked_int(send.size());
+    sc[q] = checked_int(out[q].size());
+    send.insert(send.end(), out[q].begin(), out[q].end());
+  }
+  MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm);
+  std::size_t total = 0;
+  for (std::size_t q = 0; q < P; ++q) {
+    rd[q] = checked_int(total);
+    total += static_cast<std::size_t>(rc[q]);
+  }
+  std::vector<T> recv(total);
+  const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
+  MPI_Alltoallv(send.data(), sc.data(), sd.data(), type, recv.data(), rc.data(), rd.data(), type,
+                comm);
+  if (counts_in)
+    *counts_in = rc;
+  return recv;
+}
+
+using CellKey = std::array<std::int64_t, 3>;
+
+} // namespace
 
 Domain::Domain(MPI_Comm comm) : comm_(comm) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
-  partition(0);
+  send_.assign(static_cast<std::size_t>(size_), {});
+  recv_count_.assign(static_cast<std::size_t>(size_), 0);
 }
 
-void Domain::partition(std::size_t n) {
-  bounds_.assign(static_cast<std::size_t>(size_) + 1, 0);
-  for (int r = 0; r <= size_; ++r)
-    bounds_[static_cast<std::size_t>(r)] =
-        n * static_cast<std::size_t>(r) / static_cast<std::size_t>(size_);
-  first_ = bounds_[static_cast<std::size_t>(rank_)];
-  last_ = bounds_[static_cast<std::size_t>(rank_) + 1];
+void Domain::distribute_initial(core::ParticleStore& s) const {
+  const auto N = static_cast<std::int64_t>(s.n_real());
+  const std::int64_t lo = N * rank_ / size_, hi = N * (rank_ + 1) / size_;
+  std::vector<char> keep(s.n_real());
+  for (std::size_t i = 0; i < s.n_real(); ++i)
+    keep[i] = s.id[i] >= lo && s.id[i] < hi;
+  s.compact_real(keep);
 }
 
-void Domain::allgather(std::vector<double>& field, int components) const {
+RepartitionReport Domain::repartition(core::ParticleStore& s, const std::vector<double>& work) {
+  RepartitionReport rep;
+  const double t0 = MPI_Wtime();
+  const int D = s.dim();
+  const std::size_t n = s.n_real();
+  // Coarse cells: about 32 particles each on average (at least 16 cells per rank), over the
+  // global bounding box.
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  for (int d = 0; d < D; ++d) {
+    double a = std::numeric_limits<double>::max(), b = std::numeric_limits<double>::lowest();
+    for (std::size_t i = 0; i < n; ++i) {
+      a = std::min(a, s.x[i * static_cast<std::size_t>(D) + static_cast<std::size_t>(d)]);
+      b = std::max(b, s.x[i * static_cast<std::size_t>(D) + static_cast<std::size_t>(d)]);
+    }
+    lo[static_cast<std::size_t>(d)] = min(a);
+    hi[static_cast<std::size_t>(d)] = max(b);
+  }
+  const auto n_global = static_cast<double>(sum(static_cast<std::int64_t>(n)));
+  const double target = std::max(16.0 * size_, n_global / 32.0);
+  double volume = 1.0;
+  for (int d = 0; d < D; ++d)
+    volume *= std::max(hi[static_cast<std::size_t>(d)] - lo[static_cast<std::size_t>(d)], 1e-300);
+  double cell = std::pow(volume / target, 1.0 / D);
+  for (int d = 0; d < D; ++d) // never thinner than the extent allows
+    cell =
+        std::max(cell, (hi[static_cast<std::size_t>(d)] - lo[static_cast<std::size_t>(d)]) / 1e6);
+  if (!(cell > 0.0))
+    cell = 1.0;
+  auto key_of = [&](std::size_t i) {
+    CellKey k{0, 0, 0};
+    for (int d = 0; d < D; ++d)
+      k[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(
+          std::floor((s.x[i * static_cast<std::size_t>(D) + static_cast<std::size_t>(d)] -
+                      lo[static_cast<std::size_t>(d)]) /
+                     cell));
+    return k;
+  };
+
+  // Local cells with their work, count and this rank's share.
+  std::map<CellKey, std::pair<double, std::int64_t>> local;
+  double my_work = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& c = local[key_of(i)];
+    c.first += work[i];
+    c.second += 1;
+    my_work += work[i];
+  }
+  const double total_work = sum(my_work), max_work = max(my_work);
+  rep.imbalance_before = total_work > 0 ? max_work / (total_work / size_) - 1.0 : 0.0;
+
+  // Gather every rank's cells on rank 0: (k0, k1, k2, count, rank) as integers, work as reals.
+  std::vector<std::int64_t> ints;
+  std::vector<double> reals;
+  for (const auto& [k, c] : local) {
+    ints.insert(ints.end(), {k[0], k[1], k[2], c.second, rank_});
+    reals.push_back(c.first);
+  }
+  std::vector<int> counts(static_cast<std::size_t>(size_)), displs(static_cast<std::size_t>(size_));
+  const int mine = checked_int(reals.size());
+  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<std::int64_t> all_ints;
+  std::vector<double> all_reals;
+  std::vector<int> icounts(counts.size()), idispls(counts.size());
+  if (rank_ == 0) {
+    std::size_t tot = 0;
+    for (std::size_t q = 0; q < counts.size(); ++q) {
+      displs[q] = checked_int(tot);
+      icounts[q] = counts[q] * 5;
+      idispls[q] = checked_int(tot * 5);
+      tot += static_cast<std::size_t>(counts[q]);
+    }
+    all_reals.resize(tot);
+    all_ints.resize(tot * 5);
+  }
+  MPI_Gatherv(reals.data(), mine, MPI_DOUBLE, all_reals.data(), counts.data(), displs.data(),
+              MPI_DOUBLE, 0, comm_);
+  MPI_Gatherv(ints.data(), mine * 5, MPI_INT64_T, all_ints.data(), icounts.data(), idispls.data(),
+              MPI_INT64_T, 0, comm_);
+
+  // Rank 0 merges, partitions and relabels; the (cell, part) table goes to every rank.
+  std::vector<std::int64_t> table; // k0, k1, k2, part
+  if (rank_ == 0) {
+    std::map<CellKey, std::size_t> index;
+    std::vector<CoarseCell> cells;
+    std::vector<std::vector<double>> share; // work per rank, per cell
+    for (std::size_t e = 0; e < all_reals.size(); ++e) {
+      const CellKey k{all_ints[e * 5], all_ints[e * 5 + 1], all_ints[e * 5 + 2]};
+      auto [it, fresh] = index.emplace(k, cells.size());
+      if (fresh) {
+        cells.push_back({k, 0.0, 0});
+        share.emplace_back(static_cast<std::size_t>(size_), 0.0);
+      }
+      cells[it->second].work += all_reals[e];
+      cells[it->second].particles += all_ints[e * 5 + 3];
+      share[it->second][static_cast<std::size_t>(all_ints[e * 5 + 4])] += all_reals[e];
+    }
+    PartitionResult parts = partition_cells(cells, D, size_);
+    std::vector<int> current(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      current[c] =
+          static_cast<int>(std::max_element(share[c].begin(), share[c].end()) - share[c].begin());
+    relabel_to_minimise_migration(parts, current, cells, size_);
+    rep.imbalance_after = parts.imbalance;
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      table.insert(table.end(),
+                   {cells[c].coords[0], cells[c].coords[1], cells[c].coords[2], parts.part[c]});
+  }
+  std::int64_t table_size = static_cast<std::int64_t>(table.size());
+  MPI_Bcast(&table_size, 1, MPI_INT64_T, 0, comm_);
+  table.resize(static_cast<std::size_t>(table_size));
+  MPI_Bcast(table.data(), checked_int(table.size()), MPI_INT64_T, 0, comm_);
+  MPI_Bcast(&rep.imbalance_after, 1, MPI_DOUBLE, 0, comm_);
+  std::map<CellKey, int> owner;
+  for (std::size_t e = 0; e + 3 < table.size(); e += 4)
+    owner[{table[e], table[e + 1], table[e + 2]}] = static_cast<int>(table[e + 3]);
+
+  // Migration: every particle goes to the owner of its cell.
+  const auto P = static_cast<std::size_t>(size_);
+  std::vector<std::vector<double>> out_r(P);
+  std::vector<std::vector<std::int64_t>> out_i(P);
+  std::vector<char> keep(n, 1);
+  std::int64_t leaving = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int q = owner.at(key_of(i));
+    if (q == rank_)
+      continue;
+    s.pack(i, out_r[static_cast<std::size_t>(q)], out_i[static_cast<std::size_t>(q)]);
+    keep[i] = 0;
+    ++leaving;
+  }
+  std::vector<double> in_r;
+  std::vector<std::int64_t> in_i;
+  {
+    CommTimer t(comm_seconds_);
+    in_r = all_to_all(comm_, out_r);
+    in_i = all_to_all(comm_, out_i);
+  }
+  s.compact_real(keep);
+  const std::size_t stay = s.n_real(), arrived = in_i.size() / 2;
+  s.resize_real(stay + arrived);
+  for (std::size_t k = 0; k < arrived; ++k)
+    s.unpack(stay + k, in_r.data() + k * s.record_doubles(), in_i.data() + k * 2);
+  rep.migrated = sum(leaving);
+  rep.seconds = MPI_Wtime() - t0;
+  return rep;
+}
+
+void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions) {
+  CommTimer t(comm_seconds_);
+  const auto P = static_cast<std::size_t>(size_);
+  const auto D = static_cast<std::size_t>(s.dim());
+  s.resize_ghosts(0);
+  // Everyone's regions, flattened as (lo, hi) triples.
+  std::vector<double> mine;
+  for (const Box& b : regions) {
+    mine.insert(mine.end(), b.lo.begin(), b.lo.end());
+    mine.insert(mine.end(), b.hi.begin(), b.hi.end());
+  }
+  std::vector<int> counts(P), displs(P);
+  const int my_count = checked_int(mine.size());
+  MPI_Allgather(&my_count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  std::size_t tot = 0;
+  for (std::size_t q = 0; q < P; ++q) {
+    displs[q] = checked_int(tot);
+    tot += static_cast<std::size_t>(counts[q]);
+  }
+  std::vector<double> all(tot);
+  MPI_Allgatherv(mine.data(), my_count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, comm_);
+
+  std::vector<std::vector<double>> out_r(P);
+  std::vector<std::vector<std::int64_t>> out_i(P);
+  for (std::size_t q = 0; q < P; ++q) {
+    send_[q].clear();
+    if (static_cast<int>(q) == rank_)
+      continue;
+    const double* boxes = all.data() + displs[q];
+    const std::size_t nb = static_cast<std::size_t>(counts[q]) / 6;
+    for (std::size_t i = 0; i < s.n_real(); ++i) {
+      const double* xi = &s.x[i * D];
+      for (std::size_t b = 0; b < nb; ++b) {
+        bool in = true;
+        for (std::size_t d = 0; d < D; ++d)
+          in = in && xi[d] >= boxes[b * 6 + d] && xi[d] <= boxes[b * 6 + 3 + d];
+        if (in) {
+          send_[q].push_back(i);
+          s.pack(i, out_r[q], out_i[q]);
+          break;
+        }
+      }
+    }
+  }
+  const auto in_r = all_to_all(comm_, out_r, nullptr);
+  std::vector<int> ic;
+  const auto in_i = all_to_all(comm_, out_i, &ic);
+  for (std::size_t q = 0; q < P; ++q)
+    recv_count_[q] = ic[q] / 2;
+  halo_size_ = in_i.size() / 2;
+  const std::size_t base = s.n_real();
+  s.resize_ghosts(halo_size_);
+  for (std::size_t k = 0; k < halo_size_; ++k)
+    s.unpack(base + k, in_r.data() + k * s.record_doubles(), in_i.data() + k * 2);
+}
+
+void Domain::update_halo(core::ParticleStore& s, const std::vector<FieldRef>& fields) const {
   if (size_ == 1)
     return;
-  counts_.resize(static_cast<std::size_t>(size_));
-  displs_.resize(static_cast<std::size_t>(size_));
-  const auto nc = static_cast<std::size_t>(components);
-  for (int r = 0; r < size_; ++r) {
-    const std::size_t c = (last_of(r) - first_of(r)) * nc;
-    const std::size_t d = first_of(r) * nc;
-    if (c > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
-        d > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-      throw std::length_error("Domain::allgather: field too large for one MPI message");
-    counts_[static_cast<std::size_t>(r)] = static_cast<int>(c);
-    displs_[static_cast<std::size_t>(r)] = static_cast<int>(d);
+  CommTimer t(comm_seconds_);
+  const auto P = static_cast<std::size_t>(size_);
+  std::size_t per = 0;
+  for (const auto& f : fields)
+    per += static_cast<std::size_t>(f.components);
+  std::vector<std::vector<double>> out(P);
+  for (std::size_t q = 0; q < P; ++q) {
+    out[q].reserve(send_[q].size() * per);
+    for (const std::size_t i : send_[q])
+      for (const auto& f : fields) {
+        const auto nc = static_cast<std::size_t>(f.components);
+        const double* src = f.data->data() + i * nc;
+        out[q].insert(out[q].end(), src, src + nc);
+      }
   }
-  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, field.data(), counts_.data(), displs_.data(),
-                 MPI_DOUBLE, comm_);
+  const auto in = all_to_all(comm_, out);
+  const std::size_t base = s.n_real();
+  for (std::size_t k = 0; k < halo_size_; ++k) {
+    const double* src = in.data() + k * per;
+    for (const auto& f : fields) {
+      const auto nc = static_cast<std::size_t>(f.components);
+      std::copy(src, src + nc, f.data->data() + (base + k) * nc);
+      src += nc;
+    }
+  }
 }
 
 double Domain::min(double value) const {
+  CommTimer t(comm_seconds_);
   double out = value;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, comm_);
   return out;
 }
 
 double Domain::max(double value) const {
+  CommTimer t(comm_seconds_);
   double out = value;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
 }
 
+// Sums are gathered and added in rank order on every rank, so the result does not depend on
+// the reduction tree of the MPI library.
+double Domain::sum(double value) const {
+  CommTimer t(comm_seconds_);
+  std::vector<double> all(static_cast<std::size_t>(size_));
+  MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
+  double s = 0.0;
+  for (double v : all)
+    s += v;
+  return s;
+}
+
+std::int64_t Domain::sum(std::int64_t value) const {
+  CommTimer t(comm_seconds_);
+  std::int64_t out = value;
+  MPI_Allreduce(&value, &out, 1, MPI_INT64_T, MPI_SUM, comm_);
+  return out;
+}
+
 bool Domain::any(bool flag) const {
+  CommTimer t(comm_seconds_);
   int in = flag ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);
   return out != 0;
@@ -59,6 +357,29 @@ bool Domain::any(bool flag) const {
 
 void Domain::barrier() const {
   MPI_Barrier(comm_);
+}
+
+std::string Domain::join(const std::string& local) const {
+  const int len = checked_int(local.size());
+  std::vector<int> lens(static_cast<std::size_t>(size_)), displs(static_cast<std::size_t>(size_));
+  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, comm_);
+  std::size_t tot = 0;
+  for (std::size_t q = 0; q < lens.size(); ++q) {
+    displs[q] = checked_int(tot);
+    tot += static_cast<std::size_t>(lens[q]);
+  }
+  std::string all(tot, '\0');
+  MPI_Allgatherv(local.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR,
+                 comm_);
+  std::string out;
+  for (std::size_t q = 0; q < lens.size(); ++q) {
+    if (lens[q] == 0)
+      continue;
+    if (!out.empty())
+      out += "; ";
+    out += all.substr(static_cast<std::size_t>(displs[q]), static_cast<std::size_t>(lens[q]));
+  }
+  return out;
 }
 
 } // namespace shard::parallel

@@ -71,24 +71,18 @@ def check_xdmf(path):
         check(geometry.get("GeometryType") == "XYZ", f"{where}: geometry type")
         check(check_hdf_item(geometry.find("DataItem"), directory, where) == (n, 3),
               f"{where}: geometry is not (n, 3)")
-        names = []
+        names = {}
         for attribute in grid.findall("Attribute"):
-            names.append(attribute.get("Name"))
-            item = attribute.find("DataItem")
-            kind = attribute.get("AttributeType")
-            if item.get("ItemType") == "HyperSlab":
-                selection, source = item.findall("DataItem")
-                start, stride, count = np.array(selection.text.split(), dtype=int).reshape(3, 2)
-                shape = check_hdf_item(source, directory, where)
-                check(kind == "Scalar" and dims_of(item) == (n, 1), f"{where}: hyperslab item")
-                check(tuple(count) == (n, 1) and tuple(stride) == (1, 1) and start[0] == 0
-                      and 0 <= start[1] < shape[1], f"{where}: hyperslab {selection.text}")
+            name, kind = attribute.get("Name"), attribute.get("AttributeType")
+            names[name] = kind
+            shape = check_hdf_item(attribute.find("DataItem"), directory, where)
+            expected = {"Scalar": (n,), "Vector": (n, 3), "Tensor": (n, 9)}.get(kind)
+            if kind == "Matrix":
+                check(len(shape) == 2 and shape[1] not in (1, 3, 9),
+                      f"{where}: Matrix {name} has shape {shape}")
             else:
-                shape = check_hdf_item(item, directory, where)
-                width = {"Scalar": None, "Vector": 3, "Tensor": 9}[kind]
-                check(shape == ((n,) if width is None else (n, width)),
-                      f"{where}: {kind} {attribute.get('Name')} has shape {shape}")
-        return names
+                check(shape == expected, f"{where}: {kind} {name} has shape {shape}")
+    return names
 
 
 def check_dump(path, dimension):
@@ -205,13 +199,15 @@ def main():
     sample, script = sys.argv[1], sys.argv[2]
     for dimension in (1, 2, 3):
         names = check_xdmf(os.path.join(sample, f"sample_{dimension}d.xdmf"))
-        expected = {1: ["rho", "v", "material"], 2: ["v_x", "v_y", "stress_xy", "material"],
-                    3: ["v", "stress", "material"]}[dimension]
-        for name in expected:
-            check(name in names, f"{dimension}D index has no attribute {name}: {names}")
+        expected = {1: {"rho": "Scalar", "v": "Scalar", "material": "Scalar"},
+                    2: {"rho": "Scalar", "v": "Matrix", "stress": "Matrix", "material": "Scalar"},
+                    3: {"rho": "Scalar", "v": "Vector", "stress": "Tensor", "id": "Scalar"}}
+        for name, kind in expected[dimension].items():
+            check(names.get(name) == kind, f"{dimension}D index: {name} is not a {kind}: {names}")
         for step in (0, 10):
             check_dump(os.path.join(sample, f"sample_{dimension}d_{step:05d}.h5"), dimension)
     check_history(os.path.join(sample, "history.csv"))
+    sys.dont_write_bytecode = True  # leave no __pycache__ in the source tree
     spec = importlib.util.spec_from_file_location("plot_dump", script)
     plot_dump = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(plot_dump)

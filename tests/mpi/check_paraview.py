@@ -20,6 +20,9 @@ def check(condition, message):
 
 
 def open_with(reader, path):
+    # The Xdmf3 readers resolve the dumps' names against the index's directory only when they
+    # get an absolute path.
+    path = os.path.abspath(path)
     if reader == "XDMFReader":
         return simple.XDMFReader(FileNames=[path])
     return getattr(simple, reader)(FileName=[path])
@@ -28,10 +31,8 @@ def open_with(reader, path):
 def point_data(source, time):
     source.UpdatePipeline(time)
     data = servermanager.Fetch(source)
-    while data.IsA("vtkMultiBlockDataSet") or data.IsA("vtkPartitionedDataSetCollection") \
-            or data.IsA("vtkPartitionedDataSet"):
-        data = data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data.GetPartition(0, 0) \
-            if data.IsA("vtkPartitionedDataSetCollection") else data.GetPartition(0)
+    while data.IsA("vtkMultiBlockDataSet"):
+        data = data.GetBlock(0)
     points = vtk_to_numpy(data.GetPoints().GetData())
     arrays = {}
     pd = data.GetPointData()
@@ -61,23 +62,16 @@ def main():
                           f"{where} t={time}: rho")
                     check(np.array_equal(arrays.get("material"), handle["material"][()]),
                           f"{where} t={time}: material")
-                    v = handle["v"][()]
-                    if dimension == 3:
-                        check(np.array_equal(arrays.get("v"), v), f"{where} t={time}: v")
-                        check(np.array_equal(arrays.get("stress"), handle["stress"][()]),
-                              f"{where} t={time}: stress")
-                    elif dimension == 2:
-                        for component, axis in enumerate("xy"):
-                            seen = arrays.get(f"v_{axis}")
-                            check(seen is not None
-                                  and np.array_equal(seen.reshape(-1), v[:, component]),
-                                  f"{where} t={time}: v_{axis}")
-                        seen = arrays.get("stress_yx")
-                        check(seen is not None
-                              and np.array_equal(seen.reshape(-1), handle["stress"][:, 2]),
-                              f"{where} t={time}: stress_yx")
-                    else:
-                        check(np.array_equal(arrays.get("v"), v), f"{where} t={time}: v")
+                    # Vectors and tensors keep their components, whatever the dimension.
+                    for name in ("v", "stress"):
+                        seen = arrays.get(name)
+                        check(seen is not None and np.array_equal(
+                            seen.reshape(handle[name].shape), handle[name][()]),
+                            f"{where} t={time}: {name}")
+                        width = 1 if handle[name].ndim == 1 else handle[name].shape[1]
+                        check(seen is not None and (seen.ndim == 1) == (width == 1)
+                              and (width == 1 or seen.shape[1] == width),
+                              f"{where} t={time}: {name} has shape {getattr(seen, 'shape', None)}")
             simple.Delete(source)
     if failures:
         print(f"{len(failures)} check(s) failed")

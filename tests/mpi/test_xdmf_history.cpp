@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mpi_test_support.hpp"
@@ -64,7 +65,6 @@ TEST(Xdmf, EntryDescribesTheDump) {
   EXPECT_EQ(dump.time, 2.5e-6);
   EXPECT_EQ(dump.step, 40);
   EXPECT_EQ(dump.n, 1234);
-  EXPECT_EQ(dump.dimension, 2);
   ASSERT_EQ(dump.fields.size(), 7U);
   EXPECT_EQ(dump.fields[3].name, "stress");
   EXPECT_EQ(dump.fields[3].components, 4);
@@ -78,7 +78,6 @@ TEST(Xdmf, DocumentHasOneGridPerDumpWithTheRightAttributes) {
   three_d.file = "dump_00080.h5";
   three_d.time = 5e-6;
   three_d.step = 80;
-  three_d.dimension = 3;
   three_d.fields = {{"x", 3, false}, {"v", 3, false}, {"stress", 9, false}};
   XdmfDump empty = three_d;
   empty.n = 0;
@@ -94,15 +93,18 @@ TEST(Xdmf, DocumentHasOneGridPerDumpWithTheRightAttributes) {
                      "Format=\"HDF\">dump_00040.h5:/coordinates<"),
             std::string::npos);
   EXPECT_NE(xml.find("Format=\"HDF\">dump_00040.h5:/id<"), std::string::npos);
-  // 2D: vectors and tensors become one scalar per component.
-  for (const char* name : {"x_x", "x_y", "v_x", "v_y", "stress_xx", "stress_xy", "stress_yx",
-                           "stress_yy", "q_0", "q_4"}) {
+  // 2D vectors and tensors are multi-component Matrix attributes read straight from the dataset.
+  for (const auto& [name, columns] : {std::pair{"x", 2}, {"v", 2}, {"stress", 4}, {"q", 5}}) {
     EXPECT_NE(xml.find("<Attribute Name=\"" + std::string(name) +
-                       "\" AttributeType=\"Scalar\" Center=\"Node\">"),
+                       "\" AttributeType=\"Matrix\" Center=\"Node\">\n          <DataItem "
+                       "Dimensions=\"1234 " +
+                       std::to_string(columns) +
+                       "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">dump_00040.h5:/" +
+                       name + "</DataItem>"),
               std::string::npos)
         << name;
   }
-  EXPECT_NE(xml.find("Format=\"XML\">0 3 1 1 1234 1</DataItem>"), std::string::npos);
+  EXPECT_EQ(xml.find("HyperSlab"), std::string::npos);
   EXPECT_NE(xml.find("<Attribute Name=\"w\" AttributeType=\"Vector\""), std::string::npos);
   EXPECT_NE(xml.find("Dimensions=\"1234\" NumberType=\"Int\" Precision=\"4\" "
                      "Format=\"HDF\">dump_00040.h5:/material<"),

@@ -1,49 +1,123 @@
-// The same deck on all ranks of MPI_COMM_WORLD and on one rank alone gives bit-identical
-// positions, velocities and internal energies. Run under mpirun with 2, 3 and 4 ranks.
+// Domain decomposition: the same deck on 1, 2, 3 and 4 ranks gives the same answer to round-off
+// (positions, velocities, internal energies and densities agree to 1e-10 relative), every
+// particle is kept exactly once through repartitions and migration, and degenerate
+// decompositions (more ranks than particles, ranks without particles) run correctly.
+// Run under mpirun with 2, 3 and 4 ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
+#include <numbers>
 
 #include "shard/app/simulation.hpp"
+#include "shard/config/deck.hpp"
 #include "verification_support.hpp"
 
 using namespace shard;
 
 namespace {
 
-std::map<std::int64_t, std::vector<double>> state_by_id(const core::ParticleStore& s) {
-  std::map<std::int64_t, std::vector<double>> out;
+struct Row {
+  std::vector<double> x, v;
+  double u, rho, m;
+};
+
+// Every rank's particles, gathered on all ranks, by id.
+std::map<std::int64_t, Row> gather_by_id(const core::ParticleStore& s, MPI_Comm comm) {
   const auto D = static_cast<std::size_t>(s.dim());
+  const std::size_t width = 2 * D + 4;
+  std::vector<double> mine;
   for (std::size_t i = 0; i < s.n_real(); ++i) {
-    std::vector<double> row(s.x.begin() + static_cast<long>(i * D),
-                            s.x.begin() + static_cast<long>((i + 1) * D));
-    row.insert(row.end(), s.v.begin() + static_cast<long>(i * D),
-               s.v.begin() + static_cast<long>((i + 1) * D));
-    row.push_back(s.u[i]);
-    row.push_back(s.rho[i]);
-    out[s.id[i]] = row;
+    mine.push_back(static_cast<double>(s.id[i]));
+    for (std::size_t d = 0; d < D; ++d)
+      mine.push_back(s.x[i * D + d]);
+    for (std::size_t d = 0; d < D; ++d)
+      mine.push_back(s.v[i * D + d]);
+    mine.insert(mine.end(), {s.u[i], s.rho[i], s.m[i]});
+  }
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
+  const int n = static_cast<int>(mine.size());
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (int q = 0; q < size; ++q) {
+    displs[static_cast<std::size_t>(q)] = total;
+    total += counts[static_cast<std::size_t>(q)];
+  }
+  std::vector<double> all(static_cast<std::size_t>(total));
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                 comm);
+  std::map<std::int64_t, Row> out;
+  for (std::size_t k = 0; k + width <= all.size(); k += width) {
+    const auto id = static_cast<std::int64_t>(all[k]);
+    EXPECT_EQ(out.count(id), 0u) << "particle " << id << " is on two ranks";
+    Row r;
+    r.x.assign(all.begin() + static_cast<long>(k + 1), all.begin() + static_cast<long>(k + 1 + D));
+    r.v.assign(all.begin() + static_cast<long>(k + 1 + D),
+               all.begin() + static_cast<long>(k + 1 + 2 * D));
+    r.u = all[k + 1 + 2 * D];
+    r.rho = all[k + 2 + 2 * D];
+    r.m = all[k + 3 + 2 * D];
+    out[id] = r;
   }
   return out;
 }
 
-void compare_with_single_rank(config::Config cfg, std::int64_t steps) {
+double max_abs(const std::map<std::int64_t, Row>& rows, double Row::*f) {
+  double s = 0.0;
+  for (const auto& [id, r] : rows)
+    s = std::max(s, std::abs(r.*f));
+  return s;
+}
+
+void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tolerance) {
   cfg.run.max_steps = steps;
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
   app::Simulation world(cfg, MPI_COMM_WORLD, opt);
-  world.run();
+  const auto summary = world.run();
+  const auto a = gather_by_id(world.store(), MPI_COMM_WORLD);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank != 0)
     return;
   app::Simulation alone(cfg, MPI_COMM_SELF, opt);
-  alone.run();
-  const auto a = state_by_id(world.store()), b = state_by_id(alone.store());
+  const auto single = alone.run();
+  const auto b = gather_by_id(alone.store(), MPI_COMM_SELF);
   ASSERT_EQ(a.size(), b.size());
-  for (const auto& [id, row] : a)
-    ASSERT_EQ(row, b.at(id)) << "particle " << id;
+  ASSERT_EQ(summary.steps, single.steps);
+  double xscale = 0.0, vscale = 0.0;
+  for (const auto& [id, r] : b) {
+    for (double c : r.x)
+      xscale = std::max(xscale, std::abs(c));
+    for (double c : r.v)
+      vscale = std::max(vscale, std::abs(c));
+  }
+  const double uscale = max_abs(b, &Row::u), rscale = max_abs(b, &Row::rho);
+  double ex = 0.0, ev = 0.0, eu = 0.0, er = 0.0;
+  for (const auto& [id, r] : a) {
+    const Row& s = b.at(id);
+    for (std::size_t d = 0; d < r.x.size(); ++d) {
+      ex = std::max(ex, std::abs(r.x[d] - s.x[d]) / xscale);
+      ev = std::max(ev, std::abs(r.v[d] - s.v[d]) / vscale);
+    }
+    eu = std::max(eu, std::abs(r.u - s.u) / uscale);
+    er = std::max(er, std::abs(r.rho - s.rho) / rscale);
+  }
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::printf("[measured] %s on %d ranks vs 1 after %lld steps: max relative difference x %.2e, "
+              "v %.2e, u %.2e, rho %.2e\n",
+              cfg.run.title.c_str(), size, static_cast<long long>(steps), ex, ev, eu, er);
+  EXPECT_LT(ex, tolerance);
+  EXPECT_LT(ev, tolerance);
+  EXPECT_LT(eu, tolerance);
+  EXPECT_LT(er, tolerance);
 }
 
 } // namespace
@@ -51,7 +125,7 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps) {
 TEST(RankIndependence, Sedov3D) {
   auto cfg = verification::verification_deck("sedov_3d");
   cfg.bodies[0].spacing = 0.03;
-  compare_with_single_rank(cfg, 60);
+  compare_with_single_rank(cfg, 100, 1e-10);
 }
 
 TEST(RankIndependence, Noh2DWithXsphAndContinuity) {
@@ -60,5 +134,153 @@ TEST(RankIndependence, Noh2DWithXsphAndContinuity) {
   cfg.sph.xsph = 0.5;
   cfg.sph.density = config::DensityMethod::continuity;
   cfg.sph.viscosity.balsara = true;
-  compare_with_single_rank(cfg, 60);
+  compare_with_single_rank(cfg, 100, 1e-10);
+}
+
+TEST(RankIndependence, PeriodicBoxAcrossRanks) {
+  auto cfg = config::parse_deck(R"(
+[run]
+title = "periodic 3D blast"
+geometry = "3d"
+end_time = 1.0
+
+[[material]]
+name = "gas"
+density = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+
+[[body]]
+material = "gas"
+shape = { type = "box", min = [0.0, 0.0, 0.0], max = [1.0, 1.0, 1.0] }
+spacing = 0.0625
+velocity = [0.5, 0.25, 0.0]
+internal_energy = 1.0
+jitter = 0.1
+
+[[energy_deposit]]
+center = [0.9, 0.1, 0.5]
+radius = 0.15
+energy = 1.0
+
+[[boundary]]
+type = "periodic"
+axis = "x"
+min = 0.0
+max = 1.0
+
+[[boundary]]
+type = "periodic"
+axis = "y"
+min = 0.0
+max = 1.0
+
+[[boundary]]
+type = "reflecting"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+
+[[boundary]]
+type = "reflecting"
+point = [0.0, 0.0, 1.0]
+normal = [0.0, 0.0, -1.0]
+)",
+                                "periodic.toml");
+  compare_with_single_rank(cfg, 60, 1e-10);
+}
+
+// A periodic shear flow, v_x = sin(2 pi y): each rank's particles are smeared along x across
+// the box, halos grow and the domain repartitions and migrates particles. Every particle must
+// survive exactly once, with mass and momentum unchanged.
+TEST(RankIndependence, MigrationKeepsEveryParticleOnce) {
+  auto cfg = config::parse_deck(R"(
+[run]
+title = "periodic shear"
+geometry = "2d"
+end_time = 3.0
+
+[[material]]
+name = "gas"
+density = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+
+[[body]]
+material = "gas"
+shape = { type = "rectangle", min = [0.0, 0.0], max = [1.0, 1.0] }
+spacing = 0.025
+internal_energy = 0.1
+
+[[boundary]]
+type = "periodic"
+axis = "x"
+min = 0.0
+max = 1.0
+
+[[boundary]]
+type = "periodic"
+axis = "y"
+min = 0.0
+max = 1.0
+)",
+                                "shear.toml");
+  app::RunOptions opt;
+  opt.write_output = false;
+  opt.progress = false;
+  app::Simulation sim(cfg, MPI_COMM_WORLD, opt);
+  auto& s = sim.mutable_store();
+  for (std::size_t i = 0; i < s.n_real(); ++i)
+    s.v[2 * i] = std::sin(2.0 * std::numbers::pi * s.x[2 * i + 1]);
+  const auto before = gather_by_id(sim.store(), MPI_COMM_WORLD);
+  const auto summary = sim.run();
+  const auto after = gather_by_id(sim.store(), MPI_COMM_WORLD);
+  ASSERT_EQ(before.size(), after.size());
+  double m0 = 0, m1 = 0, p0[2] = {0, 0}, p1[2] = {0, 0}, scale = 0;
+  for (const auto& [id, r] : before) {
+    ASSERT_EQ(after.count(id), 1u) << "particle " << id << " lost";
+    m0 += r.m;
+    for (int d = 0; d < 2; ++d)
+      p0[d] += r.m * r.v[static_cast<std::size_t>(d)];
+    scale += r.m * std::hypot(r.v[0], r.v[1]);
+  }
+  for (const auto& [id, r] : after) {
+    m1 += r.m;
+    for (int d = 0; d < 2; ++d)
+      p1[d] += r.m * r.v[static_cast<std::size_t>(d)];
+  }
+  EXPECT_NEAR(m1, m0, 1e-13 * m0);
+  EXPECT_LT(std::hypot(p1[0] - p0[0], p1[1] - p0[1]) / scale, 1e-12);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  // On two ranks METIS may cut along the flow, which then never mixes the parts.
+  if (size > 2) {
+    EXPECT_GE(summary.repartitions, 2) << "the shear should force repartitions";
+  }
+  std::printf("[measured] periodic shear on %d ranks: %zu particles kept, %lld steps, "
+              "%ld repartitions, %ld list builds, mass error %.1e, momentum error %.1e\n",
+              size, after.size(), static_cast<long long>(summary.steps), summary.repartitions,
+              summary.neighbour_builds, std::abs(m1 - m0) / m0,
+              std::hypot(p1[0] - p0[0], p1[1] - p0[1]) / scale);
+}
+
+// More ranks than particles: some ranks own nothing, the run must still be correct.
+TEST(RankIndependence, TinyProblemWithEmptyRanks) {
+  auto cfg = config::parse_deck(R"(
+[run]
+title = "three particles"
+geometry = "1d"
+end_time = 0.05
+
+[[material]]
+name = "gas"
+density = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+
+[[body]]
+material = "gas"
+shape = { type = "segment", min = [0.0], max = [0.3] }
+spacing = 0.1
+velocity = [1.0]
+internal_energy = 1.0
+)",
+                                "tiny.toml");
+  compare_with_single_rank(cfg, 20, 1e-10);
 }

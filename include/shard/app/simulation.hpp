@@ -36,17 +36,24 @@ struct RunSummary {
   double momentum_error = 0.0; // |P - P0| / sum |m v|
   integrate::PhaseTimes phases;
   int dumps = 0;
+  long neighbour_builds = 0;
+  long repartitions = 0;
+  double io_seconds = 0.0; // dumps, index and history
 };
 
 class Simulation {
 public:
   Simulation(config::Config cfg, MPI_Comm comm, RunOptions options = {});
   RunSummary run();
+  // This rank's particles (after the run: the final state).
   const core::ParticleStore& store() const { return store_; }
+  // Before run(): lets a caller set an initial state the deck cannot express (tests).
+  core::ParticleStore& mutable_store() { return store_; }
   const config::Config& config() const { return cfg_; }
 
 private:
   void write_dump(double time, std::int64_t step);
+  analysis::Totals global_totals() const;
 
   config::Config cfg_;
   RunOptions options_;
@@ -55,6 +62,7 @@ private:
   std::unique_ptr<integrate::Propagator> propagator_;
   struct Output;
   std::shared_ptr<Output> output_;
+  double io_seconds_ = 0.0;
 };
 
 } // namespace shard::app

@@ -9,6 +9,7 @@
 
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
+#include "shard/parallel/domain.hpp"
 
 namespace shard::boundary {
 
@@ -18,8 +19,9 @@ public:
 
   bool empty() const { return planes_.empty(); }
 
-  // Rebuild the ghost set from the real particles' positions: a particle gets an image under a
-  // boundary when it lies within `reach` of it. Copies every field.
+  // Rebuild the boundary ghosts: every particle present (real, and the remote halo that the
+  // store already holds after them, which is kept) gets an image under a boundary when it lies
+  // within `reach` of it. Copies every field.
   void generate(core::ParticleStore& s, double reach);
   // Copy the given fields from the sources again (after a stage changed them).
   void refresh(core::ParticleStore& s, const std::vector<std::vector<double>*>& scalars,
@@ -28,6 +30,9 @@ public:
   // the ghost set itself is kept (between neighbour-list builds).
   void follow_sources(core::ParticleStore& s, const std::vector<std::vector<double>*>& scalars,
                       const std::vector<std::vector<double>*>& vectors) const;
+  // The box and its images under the boundaries (in deck order, images of images included):
+  // the regions whose particles a rank's ghosts can be images of.
+  std::vector<parallel::Box> image_regions(const parallel::Box& box) const;
   // Wrap real particles that left a periodic box back into it.
   void wrap_periodic(core::ParticleStore& s) const;
 
@@ -44,7 +49,9 @@ private:
 
   int dim_;
   std::vector<Image> planes_;
-  // Per ghost (index k = ghost - n_real): source particle, boundary and side (periodic +-1).
+  std::size_t base_ = 0; // index of the first boundary ghost in the store
+  // Per boundary ghost (index k = ghost - base_): source particle, boundary and side (periodic
+  // +-1).
   std::vector<std::size_t> source_;
   std::vector<int> boundary_, side_;
 };

@@ -30,6 +30,14 @@ public:
   // Apply a permutation to the real particles: new[k] = old[order[k]].
   void permute_real(const std::vector<std::size_t>& order);
 
+  // Whole-particle records for migration and halo exchange: every registered field, then the id
+  // and material as integers.
+  std::size_t record_doubles() const { return record_doubles_; }
+  void pack(std::size_t i, std::vector<double>& reals, std::vector<std::int64_t>& ints) const;
+  void unpack(std::size_t i, const double* reals, const std::int64_t* ints);
+  // Keep the real particles with keep[i] != 0 (in order) and drop the ghosts.
+  void compact_real(const std::vector<char>& keep);
+
   const std::vector<FieldInfo>& fields() const { return registry_; }
   const FieldInfo* find(const std::string& name) const;
 
@@ -56,6 +64,7 @@ private:
   std::size_t n_real_ = 0;
   std::size_t n_total_ = 0;
   std::vector<FieldInfo> registry_;
+  std::size_t record_doubles_ = 0;
 };
 
 } // namespace shard::core

@@ -22,7 +22,8 @@ namespace shard::integrate {
 
 // Wall-clock seconds spent in each phase, summed over the steps.
 struct PhaseTimes {
-  double neighbours = 0.0; // ordering, ghosts, cell lists
+  double neighbours = 0.0; // ordering, halo and ghosts, cell lists
+  double partition = 0.0;  // METIS repartitioning and migration (part of neighbours)
   double density = 0.0;
   double eos = 0.0;
   double forces = 0.0;
@@ -38,7 +39,10 @@ public:
   virtual double initialise() = 0;
   // Advance by dt; returns the time step the limits allow for the next step.
   virtual double step(double dt) = 0;
-  virtual const PhaseTimes& times() const = 0;
+  virtual PhaseTimes times() const = 0;
+  virtual long neighbour_builds() const = 0;
+  virtual long repartitions() const = 0;
+  virtual double imbalance() const = 0;       // work of the most loaded rank over the mean, minus 1
   virtual std::size_t pair_count() const = 0; // neighbour pairs of this rank, last evaluation
 };
 

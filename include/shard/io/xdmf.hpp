@@ -23,7 +23,6 @@ struct XdmfDump {
   double time = 0.0;
   std::int64_t step = 0;
   std::int64_t n = 0;
-  int dimension = 3;
   std::vector<XdmfField> fields; // "id" and "coordinates" are always described; list the rest
 };
 
@@ -34,10 +33,9 @@ XdmfDump xdmf_entry(const std::string& file, const DumpHeader& header, std::int6
 
 // The complete XDMF document for a list of dumps: a temporal collection of polyvertex grids
 // whose geometry is each dump's "coordinates". A field with 1 component is a Scalar, with 3 a
-// Vector and with 9 a Tensor; any other field (e.g. a 2D velocity) appears as one Scalar per
-// component, named "<field>_x", "_y", "_z" (components == dimension), "_xx", "_xy", ...
-// (components == dimension^2) or "_0", "_1", ... otherwise. Dumps with no particles are left
-// out, since readers reject empty grids.
+// Vector and with 9 a Tensor; any other (e.g. a 2D velocity or stress) is a Matrix with one
+// column per component, which ParaView shows as a multi-component array. Dumps with no particles
+// are left out, since readers reject empty grids.
 std::string xdmf_document(const std::vector<XdmfDump>& dumps);
 
 // Keeps the index of a running simulation current. Rank 0 rewrites the whole file after every

@@ -1,18 +1,39 @@
 #pragma once
-// The Domain hides MPI from the solver: which particles this rank computes, exchange of the
-// fields a stage produced, and global reductions.
+// The Domain hides MPI from the solver: which particles this rank owns, the METIS partition and
+// the migration of particles to their owners, the halo of remote ghosts, and global reductions.
 //
-// Decomposition used here: every rank holds the whole particle set (replicated data) in the same
-// space-filling-curve order; rank r computes the contiguous block [first, last) of that order and
-// the blocks are exchanged after each stage with MPI_Allgatherv. Each particle's sums run over the
-// same neighbours in the same order whatever the rank count, so results are identical on any
-// number of ranks. Memory per rank grows with the total particle count.
+// Each rank owns the particles of its part of a coarse cell graph partitioned by METIS
+// (cell_graph_partition.hpp); between repartitions particles stay with their rank wherever they
+// move. A rank's halo holds copies of the other ranks' particles inside the regions its own
+// particles reach (its bounding box grown by the reach, and the images of that box under the
+// boundaries); the send lists are kept so that later exchanges send only the fields a stage needs.
 #include <mpi.h>
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
+#include "shard/core/particle_store.hpp"
+
 namespace shard::parallel {
+
+struct Box {
+  std::array<double, 3> lo{0, 0, 0};
+  std::array<double, 3> hi{0, 0, 0};
+};
+
+struct FieldRef {
+  std::vector<double>* data;
+  int components;
+};
+
+struct RepartitionReport {
+  double imbalance_before = 0.0; // max / mean work - 1
+  double imbalance_after = 0.0;
+  std::int64_t migrated = 0; // particles that changed rank
+  double seconds = 0.0;
+};
 
 class Domain {
 public:
@@ -23,27 +44,40 @@ public:
   MPI_Comm comm() const { return comm_; }
   bool is_root() const { return rank_ == 0; }
 
-  // Split n particles into contiguous blocks, one per rank, balanced by count.
-  void partition(std::size_t n);
-  std::size_t first() const { return first_; }
-  std::size_t last() const { return last_; }
-  std::size_t first_of(int r) const { return bounds_[static_cast<std::size_t>(r)]; }
-  std::size_t last_of(int r) const { return bounds_[static_cast<std::size_t>(r) + 1]; }
+  // Keep this rank's share of a store that holds every particle (as set up): the block of
+  // global ids [N r/P, N (r+1)/P). The first repartition replaces it.
+  void distribute_initial(core::ParticleStore& s) const;
 
-  // Every rank sends its block of `field` (components per particle) and receives the others'.
-  void allgather(std::vector<double>& field, int components) const;
+  // Partition coarse cells of the particles with METIS, weighted by `work` per real particle,
+  // and move every particle (all registered fields) to its new owner. Collective.
+  RepartitionReport repartition(core::ParticleStore& s, const std::vector<double>& work);
 
+  // Remote ghosts: replaces the store's ghosts by copies of the other ranks' particles that
+  // lie in any of `regions` (this rank's boxes). Collective.
+  void build_halo(core::ParticleStore& s, const std::vector<Box>& regions);
+  std::size_t halo_size() const { return halo_size_; }
+  // Refresh the remote ghosts' copies of `fields` from their owners. Collective.
+  void update_halo(core::ParticleStore& s, const std::vector<FieldRef>& fields) const;
+
+  // Deterministic reductions over ranks.
   double min(double value) const;
   double max(double value) const;
+  double sum(double value) const;
+  std::int64_t sum(std::int64_t value) const;
   bool any(bool flag) const;
   void barrier() const;
+  // Every rank's message joined (in rank order, empty ones left out); collective.
+  std::string join(const std::string& local) const;
+
+  double communication_seconds() const { return comm_seconds_; }
 
 private:
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
-  std::vector<std::size_t> bounds_;
-  std::size_t first_ = 0, last_ = 0;
-  mutable std::vector<int> counts_, displs_;
+  std::vector<std::vector<std::size_t>> send_; // per destination rank: local indices
+  std::vector<int> recv_count_;                // per source rank: particles
+  std::size_t halo_size_ = 0;
+  mutable double comm_seconds_ = 0.0;
 };
 
 } // namespace shard::parallel
