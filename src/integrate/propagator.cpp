@@ -171,20 +171,27 @@ private:
       hmax = std::max(hmax, s_.h[i]);
     hmax = dom_.max(hmax);
     const double reach = kappa * (1.0 + skin) * hmax;
-    // The halo: other ranks' particles within reach of this rank's bounding box or its images.
+    // The halo: other ranks' particles that can reach this rank's bounding box or its images.
     std::vector<parallel::Box> regions;
+    double my_hmax = 0.0;
     if (n > 0) {
       parallel::Box box;
-      box.lo.fill(std::numeric_limits<double>::max());
-      box.hi.fill(std::numeric_limits<double>::lowest());
-      for (std::size_t i = 0; i < n; ++i)
+      box.lo.fill(0.0);
+      box.hi.fill(0.0);
+      for (int d = 0; d < D; ++d) {
+        box.lo[d] = std::numeric_limits<double>::max();
+        box.hi[d] = std::numeric_limits<double>::lowest();
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        my_hmax = std::max(my_hmax, s_.h[i]);
         for (int d = 0; d < D; ++d) {
-          box.lo[d] = std::min(box.lo[d], s_.x[i * D + d] - reach);
-          box.hi[d] = std::max(box.hi[d], s_.x[i * D + d] + reach);
+          box.lo[d] = std::min(box.lo[d], s_.x[i * D + d]);
+          box.hi[d] = std::max(box.hi[d], s_.x[i * D + d]);
         }
+      }
       regions = ghosts_.image_regions(box);
     }
-    dom_.build_halo(s_, regions);
+    dom_.build_halo(s_, regions, my_hmax, kappa * (1.0 + skin));
     halo_now_ = dom_.sum(static_cast<std::int64_t>(dom_.halo_size()));
     if (repartitioned_)
       halo_at_repartition_ = halo_now_;

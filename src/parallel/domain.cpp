@@ -228,12 +228,13 @@ RepartitionReport Domain::repartition(core::ParticleStore& s, const std::vector<
   return rep;
 }
 
-void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions) {
+void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions, double h_max,
+                        double factor) {
   CommTimer t(comm_seconds_);
   const auto P = static_cast<std::size_t>(size_);
   const auto D = static_cast<std::size_t>(s.dim());
   s.resize_ghosts(0);
-  // Everyone's regions, flattened as (lo, hi) triples.
+  // Everyone's regions, flattened as (lo, hi) triples, and everyone's largest h.
   std::vector<double> mine;
   for (const Box& b : regions) {
     mine.insert(mine.end(), b.lo.begin(), b.lo.end());
@@ -250,6 +251,8 @@ void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions)
   std::vector<double> all(tot);
   MPI_Allgatherv(mine.data(), my_count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
                  MPI_DOUBLE, comm_);
+  std::vector<double> h_of(P);
+  MPI_Allgather(&h_max, 1, MPI_DOUBLE, h_of.data(), 1, MPI_DOUBLE, comm_);
 
   std::vector<std::vector<double>> out_r(P);
   std::vector<std::vector<std::int64_t>> out_i(P);
@@ -261,10 +264,11 @@ void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions)
     const std::size_t nb = static_cast<std::size_t>(counts[q]) / 6;
     for (std::size_t i = 0; i < s.n_real(); ++i) {
       const double* xi = &s.x[i * D];
+      const double reach = factor * std::max(s.h[i], h_of[q]);
       for (std::size_t b = 0; b < nb; ++b) {
         bool in = true;
         for (std::size_t d = 0; d < D; ++d)
-          in = in && xi[d] >= boxes[b * 6 + d] && xi[d] <= boxes[b * 6 + 3 + d];
+          in = in && xi[d] >= boxes[b * 6 + d] - reach && xi[d] <= boxes[b * 6 + 3 + d] + reach;
         if (in) {
           send_[q].push_back(i);
           s.pack(i, out_r[q], out_i[q]);

@@ -52,9 +52,13 @@ public:
   // and move every particle (all registered fields) to its new owner. Collective.
   RepartitionReport repartition(core::ParticleStore& s, const std::vector<double>& work);
 
-  // Remote ghosts: replaces the store's ghosts by copies of the other ranks' particles that
-  // lie in any of `regions` (this rank's boxes). Collective.
-  void build_halo(core::ParticleStore& s, const std::vector<Box>& regions);
+  // Remote ghosts: replaces the store's ghosts by copies of the other ranks' particles that can
+  // interact with this rank's. `regions` are this rank's boxes (its bounding box and the images
+  // of it under the boundaries) and `h_max` the largest smoothing length it owns; another rank's
+  // particle i is copied here when it lies within factor max(h_i, h_max) of one of the boxes
+  // (factor: the kernel support with the neighbour-list skin, per unit h). Collective.
+  void build_halo(core::ParticleStore& s, const std::vector<Box>& regions, double h_max,
+                  double factor);
   std::size_t halo_size() const { return halo_size_; }
   // Refresh the remote ghosts' copies of `fields` from their owners. Collective.
   void update_halo(core::ParticleStore& s, const std::vector<FieldRef>& fields) const;
