@@ -52,8 +52,8 @@ std::string format_what(const std::string& path, SourcePosition where, const std
 // ---------------------------------------------------------------------------------------------
 // Top level
 
-constexpr std::array<std::string_view, 8> top_level_keys{
-    "run", "sph", "time", "output", "material", "body", "energy_deposit", "boundary"};
+constexpr std::array<std::string_view, 9> top_level_keys{
+    "run", "sph", "time", "output", "parallel", "material", "body", "energy_deposit", "boundary"};
 
 bool is_array_section(std::string_view name) {
   return name == "material" || name == "body" || name == "energy_deposit" || name == "boundary";
@@ -89,8 +89,9 @@ void check_top_level_keys(const DeckContext& deck, const toml::table& root) {
     if (const auto suggestion = nearest(name, top_level_keys)) {
       message += "; did you mean " + header_of(*suggestion, is_array_section(*suggestion)) + "?";
     } else {
-      message += "; a deck has the tables [run], [sph], [time], [output], [[material]], "
-                 "[[body]], [[energy_deposit]] and [[boundary]]";
+      message +=
+          "; a deck has the tables [run], [sph], [time], [output], [parallel], [[material]], "
+          "[[body]], [[energy_deposit]] and [[boundary]]";
     }
     deck.fail(key->source(), message);
   }
@@ -203,6 +204,15 @@ void read_sph(const TableReader& t, SphSection& sph) {
     v.epsilon = av->number_or("epsilon", v.epsilon, greater_than(0.0));
   }
   sph.xsph = t.number_or("xsph", sph.xsph, interval(0.0, closed_end, 1.0, closed_end));
+}
+
+// ---------------------------------------------------------------------------------------------
+// [parallel]
+
+void read_parallel(const TableReader& t, ParallelSection& par) {
+  t.allow_only({"rebalance_threshold"});
+  par.rebalance_threshold = t.number_or("rebalance_threshold", par.rebalance_threshold,
+                                        interval(0.0, open_end, 10.0, closed_end));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -648,6 +658,9 @@ Config parse_deck(std::string_view text, const std::string& path_for_messages) {
   }
   if (const auto time = section(deck, root, "time", false)) {
     read_time(*time, config.run, config.time);
+  }
+  if (const auto par = section(deck, root, "parallel", false)) {
+    read_parallel(*par, config.parallel);
   }
   if (const auto output = section(deck, root, "output", false)) {
     read_output(*output, path_for_messages, config.output);

@@ -22,9 +22,8 @@ namespace {
 
 // Neighbour-list skin, as a fraction of the support.
 constexpr double skin = 0.1;
-// Repartition when the most loaded rank has this much more work than the mean.
-constexpr double rebalance_threshold = 0.1;
-// ... but not more often than every this many neighbour-list builds.
+// Repartition (when the load imbalance exceeds [parallel] rebalance_threshold) not more often
+// than every this many neighbour-list builds.
 constexpr long min_builds_between_repartitions = 10;
 
 class Timer {
@@ -151,7 +150,7 @@ private:
     // their bounding boxes, and so the halos, grow: that also calls for a repartition.
     const bool halo_grown = 2 * halo_now_ > 3 * halo_at_repartition_ + 32 * dom_.size();
     const bool due = builds_ - last_repartition_build_ >= min_builds_between_repartitions;
-    if (built_ && (!due || (imbalance_ <= rebalance_threshold && !halo_grown)))
+    if (built_ && (!due || (imbalance_ <= cfg_.parallel.rebalance_threshold && !halo_grown)))
       return;
     Timer t(times_.partition);
     last_repartition_ = dom_.repartition(s_, work_);

@@ -67,6 +67,11 @@ struct OutputSection {
   double progress_seconds = 10.0;    // or seconds of wall clock, whichever first
 };
 
+struct ParallelSection {
+  // Repartition when the work of the most loaded rank exceeds the mean by this fraction.
+  double rebalance_threshold = 0.1;
+};
+
 struct EosParameters {
   EosType type = EosType::ideal_gas;
   double gamma = 1.4; // ideal gas: ratio of specific heats, > 1
@@ -142,6 +147,7 @@ struct Config {
   SphSection sph;
   TimeSection time;
   OutputSection output;
+  ParallelSection parallel;
   std::vector<Material> materials;
   std::vector<Body> bodies;
   std::vector<EnergyDeposit> deposits;
