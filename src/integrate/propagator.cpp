@@ -9,6 +9,7 @@
 #include <string>
 
 #include "shard/boundary/ghost_boundaries.hpp"
+#include "shard/core/scoped_timer.hpp"
 #include "shard/hydro/sph_equations.hpp"
 #include "shard/integrate/state_check.hpp"
 #include "shard/integrate/time_step.hpp"
@@ -25,18 +26,6 @@ constexpr double skin = 0.1;
 // Repartition (when the load imbalance exceeds [parallel] rebalance_threshold) not more often
 // than every this many neighbour-list builds.
 constexpr long min_builds_between_repartitions = 10;
-
-class Timer {
-public:
-  explicit Timer(double& acc) : acc_(acc), t0_(MPI_Wtime()) {}
-  ~Timer() { acc_ += MPI_Wtime() - t0_; }
-  Timer(const Timer&) = delete;
-  Timer& operator=(const Timer&) = delete;
-
-private:
-  double& acc_;
-  double t0_;
-};
 
 template <int D, class Shape> class HydroPropagator final : public Propagator {
 public:
@@ -56,7 +45,7 @@ public:
     std::size_t n = s_.n_real();
     const double half = 0.5 * dt;
     {
-      Timer t(times_.update);
+      core::ScopedTimer t(times_.update);
       for (std::size_t i = 0; i < n * D; ++i)
         s_.v_half[i] = s_.v[i] + half * s_.a[i];
       for (std::size_t i = 0; i < n * D; ++i)
@@ -77,7 +66,7 @@ public:
     // The evaluation may have repartitioned: the real particles are now a different set.
     n = s_.n_real();
     {
-      Timer t(times_.update);
+      core::ScopedTimer t(times_.update);
       for (std::size_t i = 0; i < n * D; ++i)
         s_.v[i] = s_.v_half[i] + half * s_.a[i];
       for (std::size_t i = 0; i < n; ++i)
@@ -105,7 +94,7 @@ private:
   static constexpr double kappa = Shape::support;
 
   void equation_of_state() {
-    Timer t(times_.eos);
+    core::ScopedTimer t(times_.eos);
     for (std::size_t i = 0; i < s_.n_real(); ++i) {
       const auto st = eos_[static_cast<std::size_t>(s_.material[i])]->evaluate(s_.rho[i], s_.u[i]);
       s_.p[i] = st.p;
@@ -152,7 +141,7 @@ private:
     const bool due = builds_ - last_repartition_build_ >= min_builds_between_repartitions;
     if (built_ && (!due || (imbalance_ <= cfg_.parallel.rebalance_threshold && !halo_grown)))
       return;
-    Timer t(times_.partition);
+    core::ScopedTimer t(times_.partition);
     last_repartition_ = dom_.repartition(s_, work_);
     ++repartitions_;
     repartitioned_ = true;
@@ -225,7 +214,7 @@ private:
   double evaluate() {
     const std::size_t n = s_.n_real();
     {
-      Timer t(times_.neighbours);
+      core::ScopedTimer t(times_.neighbours);
       // Smoothing length from density: h = eta (m / rho)^(1/d).
       for (std::size_t i = 0; i < n; ++i)
         s_.h[i] = cfg_.sph.h_over_dx * std::pow(s_.m[i] / s_.rho[i], 1.0 / D);
@@ -237,7 +226,7 @@ private:
       }
     }
     {
-      Timer t(times_.density);
+      core::ScopedTimer t(times_.density);
       hydro::density_sums<D, Shape>(s_, nl_, !params_.continuity);
     }
     equation_of_state();
@@ -247,7 +236,7 @@ private:
     ghosts_.refresh(s_, {&s_.rho, &s_.p, &s_.cs, &s_.div_v, &s_.curl_v, &s_.u}, {});
     double dt_courant;
     {
-      Timer t(times_.forces);
+      core::ScopedTimer t(times_.forces);
       dt_courant = hydro::momentum_energy<D, Shape>(s_, nl_, params_);
     }
     dt_courant = dom_.min(dt_courant);

@@ -7,23 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "shard/core/scoped_timer.hpp"
 #include "shard/parallel/cell_graph_partition.hpp"
 
 namespace shard::parallel {
 
 namespace {
-
-class CommTimer {
-public:
-  explicit CommTimer(double& acc) : acc_(acc), t0_(MPI_Wtime()) {}
-  ~CommTimer() { acc_ += MPI_Wtime() - t0_; }
-  CommTimer(const CommTimer&) = delete;
-  CommTimer& operator=(const CommTimer&) = delete;
-
-private:
-  double& acc_;
-  double t0_;
-};
 
 int checked_int(std::size_t v) {
   if (v > static_cast<std::size_t>(std::numeric_limits<int>::max()))
@@ -214,7 +203,7 @@ RepartitionReport Domain::repartition(core::ParticleStore& s, const std::vector<
   std::vector<double> in_r;
   std::vector<std::int64_t> in_i;
   {
-    CommTimer t(comm_seconds_);
+    core::ScopedTimer t(comm_seconds_);
     in_r = all_to_all(comm_, out_r);
     in_i = all_to_all(comm_, out_i);
   }
@@ -230,7 +219,7 @@ RepartitionReport Domain::repartition(core::ParticleStore& s, const std::vector<
 
 void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions, double h_max,
                         double factor) {
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   const auto P = static_cast<std::size_t>(size_);
   const auto D = static_cast<std::size_t>(s.dim());
   s.resize_ghosts(0);
@@ -292,7 +281,7 @@ void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions,
 void Domain::update_halo(core::ParticleStore& s, const std::vector<FieldRef>& fields) const {
   if (size_ == 1)
     return;
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   const auto P = static_cast<std::size_t>(size_);
   std::size_t per = 0;
   for (const auto& f : fields)
@@ -320,14 +309,14 @@ void Domain::update_halo(core::ParticleStore& s, const std::vector<FieldRef>& fi
 }
 
 double Domain::min(double value) const {
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   double out = value;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, comm_);
   return out;
 }
 
 double Domain::max(double value) const {
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   double out = value;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
@@ -336,7 +325,7 @@ double Domain::max(double value) const {
 // Sums are gathered and added in rank order on every rank, so the result does not depend on
 // the reduction tree of the MPI library.
 double Domain::sum(double value) const {
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   std::vector<double> all(static_cast<std::size_t>(size_));
   MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
   double s = 0.0;
@@ -346,14 +335,14 @@ double Domain::sum(double value) const {
 }
 
 std::int64_t Domain::sum(std::int64_t value) const {
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   std::int64_t out = value;
   MPI_Allreduce(&value, &out, 1, MPI_INT64_T, MPI_SUM, comm_);
   return out;
 }
 
 bool Domain::any(bool flag) const {
-  CommTimer t(comm_seconds_);
+  core::ScopedTimer t(comm_seconds_);
   int in = flag ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);
   return out != 0;
