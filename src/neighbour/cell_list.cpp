@@ -154,16 +154,20 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
 
   // The bounding box of the listed particles: only particles whose support reaches it can
   // be partners that a listed particle's own search misses.
+  // And a particle hands itself over only to partners with a smaller h than its own.
   std::array<double, D> own_lo, own_hi;
   for (int d = 0; d < D; ++d) {
     own_lo[d] = std::numeric_limits<double>::max();
     own_hi[d] = std::numeric_limits<double>::lowest();
   }
-  for (std::size_t i = first; i < last; ++i)
+  double own_h_min = std::numeric_limits<double>::max();
+  for (std::size_t i = first; i < last; ++i) {
+    own_h_min = std::min(own_h_min, h[i]);
     for (int d = 0; d < D; ++d) {
       own_lo[d] = std::min(own_lo[d], x[i * D + d]);
       own_hi[d] = std::max(own_hi[d], x[i * D + d]);
     }
+  }
 
   // One search per particle: a listed particle i keeps every j in its box with
   // r < kappa max(h_i, h_j). Any particle j (listed or not) also hands itself to each listed
@@ -175,6 +179,8 @@ void CellList::build(const double* x, const double* h, std::size_t n, std::size_
     const double hj = h[j];
     const double* xj = x + j * D;
     if (!listed) {
+      if (hj <= own_h_min)
+        continue;
       bool reaches = true;
       for (int d = 0; d < D; ++d)
         reaches = reaches && xj[d] + kappa * hj >= own_lo[d] && xj[d] - kappa * hj <= own_hi[d];
