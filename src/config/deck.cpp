@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <sstream>
 
 #include "deck_reader.hpp"
@@ -314,17 +315,95 @@ void read_output(const TableReader& t, const std::string& deck_path, OutputSecti
 // ---------------------------------------------------------------------------------------------
 // [[material]]
 
-EosParameters read_eos(const TableReader& eos) {
+// The keys of each equation of state.
+constexpr std::array<std::string_view, 2> ideal_gas_keys{"type", "gamma"};
+constexpr std::array<std::string_view, 8> mie_gruneisen_keys{"type", "c0",     "s1", "s2",
+                                                             "s3",   "gamma0", "a",  "p_min"};
+constexpr std::array<std::string_view, 5> us_up_keys{"type", "c0", "s", "gamma0", "p_min"};
+constexpr std::array<std::string_view, 11> tillotson_keys{
+    "type", "A", "B", "a", "b", "alpha", "beta", "e0", "e_iv", "e_cv", "p_min"};
+
+// The tension cut-off of the solid equations of state: p_min <= 0.
+void read_p_min(const TableReader& eos, EosParameters& p) {
+  p.p_min = eos.number_or("p_min", p.p_min, Range{Range::End::none, 0.0, closed_end, 0.0});
+}
+
+void read_mie_gruneisen(const TableReader& eos, EosParameters& p) {
+  eos.allow_only(mie_gruneisen_keys);
+  auto& m = p.mie_gruneisen;
+  m.c0 = eos.required_number("c0", greater_than(0.0));
+  m.s1 = eos.required_number("s1", at_least(0.0));
+  m.s2 = eos.number_or("s2", m.s2);
+  m.s3 = eos.number_or("s3", m.s3);
+  m.gamma0 = eos.required_number("gamma0", at_least(0.0));
+  m.a = eos.number_or("a", m.a, at_least(0.0));
+  read_p_min(eos, p);
+}
+
+void read_us_up(const TableReader& eos, EosParameters& p) {
+  eos.allow_only(us_up_keys);
+  auto& m = p.us_up;
+  m.c0 = eos.required_number("c0", greater_than(0.0));
+  m.s = eos.required_number("s", at_least(0.0));
+  m.gamma0 = eos.required_number("gamma0", at_least(0.0));
+  read_p_min(eos, p);
+}
+
+void read_tillotson(const TableReader& eos, EosParameters& p) {
+  eos.allow_only(tillotson_keys);
+  auto& m = p.tillotson;
+  m.A = eos.required_number("A", greater_than(0.0));
+  m.B = eos.required_number("B", at_least(0.0));
+  m.a = eos.required_number("a", at_least(0.0));
+  m.b = eos.required_number("b", at_least(0.0));
+  m.alpha = eos.required_number("alpha", at_least(0.0));
+  m.beta = eos.required_number("beta", at_least(0.0));
+  m.e0 = eos.required_number("e0", greater_than(0.0));
+  m.e_iv = eos.required_number("e_iv", greater_than(0.0));
+  m.e_cv = eos.required_number("e_cv", greater_than(0.0));
+  if (!(m.e_cv > m.e_iv)) {
+    eos.fail(*eos.find("e_cv"), eos.key_in("e_cv") +
+                                    " must exceed e_iv = " + detail::format_number(m.e_iv) +
+                                    ", got " + detail::format_number(m.e_cv));
+  }
+  read_p_min(eos, p);
+}
+
+EosParameters read_eos(const TableReader& eos, double density) {
   if (!eos.has("type")) {
-    eos.allow_only({"type", "gamma"});
+    std::vector<std::string_view> all_keys;
+    for (const auto keys : {std::span<const std::string_view>(ideal_gas_keys),
+                            std::span<const std::string_view>(mie_gruneisen_keys),
+                            std::span<const std::string_view>(us_up_keys),
+                            std::span<const std::string_view>(tillotson_keys)}) {
+      for (const auto key : keys) {
+        if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
+          all_keys.push_back(key);
+        }
+      }
+    }
+    eos.allow_only(all_keys);
     eos.fail_missing("type");
   }
   EosParameters p;
-  p.type = *eos.choice<EosType>("type", {{"ideal-gas", EosType::ideal_gas}});
+  p.rho0 = density;
+  p.type = *eos.choice<EosType>("type", {{"ideal-gas", EosType::ideal_gas},
+                                         {"mie-gruneisen", EosType::mie_gruneisen},
+                                         {"us-up", EosType::us_up},
+                                         {"tillotson", EosType::tillotson}});
   switch (p.type) {
   case EosType::ideal_gas:
-    eos.allow_only({"type", "gamma"});
+    eos.allow_only(ideal_gas_keys);
     p.gamma = eos.number_or("gamma", p.gamma, greater_than(1.0));
+    break;
+  case EosType::mie_gruneisen:
+    read_mie_gruneisen(eos, p);
+    break;
+  case EosType::us_up:
+    read_us_up(eos, p);
+    break;
+  case EosType::tillotson:
+    read_tillotson(eos, p);
     break;
   }
   return p;
@@ -345,7 +424,7 @@ std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
       }
     }
     m.density = t.required_number("density", greater_than(0.0));
-    m.eos = read_eos(t.required_subtable("eos"));
+    m.eos = read_eos(t.required_subtable("eos"), m.density);
     materials.push_back(std::move(m));
   }
   return materials;

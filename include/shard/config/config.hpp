@@ -3,6 +3,7 @@
 // checked. The solver reads only this struct, never the TOML tree.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ enum class KernelType { cubic_spline, wendland_c2, wendland_c4 };
 enum class DensityMethod { summation, continuity };
 enum class Lattice { cubic, hcp };
 enum class ShapeType { segment, rectangle, disk, annulus, box, sphere, cylinder, plate };
-enum class EosType { ideal_gas };
+enum class EosType { ideal_gas, mie_gruneisen, us_up, tillotson };
 enum class BoundaryType { reflecting, periodic };
 
 int dimension(Geometry g);
@@ -72,9 +73,45 @@ struct ParallelSection {
   double rebalance_threshold = 0.1;
 };
 
+// Steinberg's Mie-Grueneisen form (deck type "mie-gruneisen").
+struct MieGruneisenParameters {
+  double c0 = 0.0;     // m/s, bulk sound speed, > 0
+  double s1 = 0.0;     // Us-up slope coefficients, s1 >= 0
+  double s2 = 0.0;     //
+  double s3 = 0.0;     //
+  double gamma0 = 0.0; // Grueneisen coefficient at rho0, >= 0
+  double a = 0.0;      // first-order volume correction to gamma0, >= 0
+};
+
+// Linear Us = c0 + s up, Hugoniot-referenced with Gamma rho = Gamma0 rho0 (deck type "us-up").
+struct UsUpParameters {
+  double c0 = 0.0;     // m/s, > 0
+  double s = 0.0;      // >= 0
+  double gamma0 = 0.0; // >= 0
+};
+
+// Tillotson (1962) rock EOS (deck type "tillotson").
+struct TillotsonParameters {
+  double A = 0.0;     // Pa, > 0
+  double B = 0.0;     // Pa, >= 0
+  double a = 0.0;     // >= 0
+  double b = 0.0;     // >= 0
+  double alpha = 0.0; // >= 0
+  double beta = 0.0;  // >= 0
+  double e0 = 0.0;    // J/kg, > 0
+  double e_iv = 0.0;  // J/kg, energy of incipient vaporisation, > 0
+  double e_cv = 0.0;  // J/kg, energy of complete vaporisation, > e_iv
+};
+
 struct EosParameters {
   EosType type = EosType::ideal_gas;
   double gamma = 1.4; // ideal gas: ratio of specific heats, > 1
+  double rho0 = 0.0;  // kg/m^3, reference density: the material's `density`
+  // Pa, tension cut-off p = max(p, p_min) of the solid equations of state; -inf: none.
+  double p_min = -std::numeric_limits<double>::infinity();
+  MieGruneisenParameters mie_gruneisen;
+  UsUpParameters us_up;
+  TillotsonParameters tillotson;
 };
 
 struct Material {

@@ -18,6 +18,32 @@ public:
   virtual EosState evaluate(double rho, double u) const = 0;
 };
 
+// The pressure p(rho, u) and its partial derivatives (dp/drho)_u and (dp/du)_rho.
+struct PressureDerivatives {
+  double p;       // Pa
+  double dp_drho; // m^2/s^2
+  double dp_du;   // kg/m^3
+};
+
+// An equation of state given analytically with its derivatives, as the solid models are. The
+// sound speed follows from c^2 = (dp/drho)_u + (p/rho^2) (dp/du)_rho (the isentropic derivative,
+// du = p/rho^2 drho), evaluated before the tension cut-off p = max(p, p_min). Where c^2 falls
+// below (cs_floor)^2 (a state inside the spinodal, under strong tension) it is floored there so
+// that the sound speed stays real.
+class AnalyticEquationOfState : public EquationOfState {
+public:
+  EosState evaluate(double rho, double u) const final;
+  virtual PressureDerivatives pressure(double rho, double u) const = 0;
+  double p_min() const { return p_min_; }
+
+protected:
+  AnalyticEquationOfState(double p_min, double cs_floor);
+
+private:
+  double p_min_;
+  double cs_floor_;
+};
+
 std::unique_ptr<EquationOfState> make_equation_of_state(const config::EosParameters& params);
 
 } // namespace shard::material

@@ -1,0 +1,26 @@
+#pragma once
+// Mie-Grueneisen equation of state in Steinberg's form (Steinberg 1996, LLNL report
+// UCRL-MA-106439), with mu = rho/rho0 - 1 and Gamma(mu) = Gamma0 + a mu:
+//   mu > 0:  p = rho0 c0^2 mu [1 + (1 - Gamma0/2) mu - a/2 mu^2] / D^2 + Gamma(mu) rho0 e,
+//            D = 1 - (s1 - 1) mu - s2 mu^2/(mu + 1) - s3 mu^3/(mu + 1)^2,
+//   mu <= 0: p = rho0 c0^2 mu + Gamma(mu) rho0 e.
+// On the Hugoniot of Us = c0 + s1 up + s2 up^2/Us + s3 up^3/Us^2 it gives p = rho0 Us up at
+// e = up^2/2 exactly. Valid for D > 0 (compressions below the pole of D).
+#include <limits>
+
+#include "shard/material/eos/equation_of_state.hpp"
+
+namespace shard::material {
+
+class MieGruneisen final : public AnalyticEquationOfState {
+public:
+  MieGruneisen(double rho0, const config::MieGruneisenParameters& params,
+               double p_min = -std::numeric_limits<double>::infinity());
+  PressureDerivatives pressure(double rho, double u) const override;
+
+private:
+  double rho0_;
+  config::MieGruneisenParameters m_;
+};
+
+} // namespace shard::material
