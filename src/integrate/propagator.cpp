@@ -104,23 +104,29 @@ private:
 
   // Neighbour lists (and ghosts) hold the pairs within (1 + skin) of the support, so that they
   // stay valid for several steps (Verlet lists). They are valid while no pair can have moved
-  // from beyond the skin into the support: 2 max|x - x_build| <= kappa h_min (skin - growth),
-  // with growth the largest relative increase of h since the build.
+  // from beyond the skin into the support: every particle has moved less than
+  // kappa h_build (skin - growth) / 2, with growth the largest relative increase of h since the
+  // build.
   bool lists_valid() const {
     if (!built_)
       return false;
     const std::size_t n = s_.n_real();
-    double d2max = 0.0, growth = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    double growth = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      growth = std::max(growth, s_.h[i] / h_build_[i] - 1.0);
+    growth = dom_.max(growth);
+    // Per particle: d_i <= kappa h_i (skin - growth) / 2 bounds d_i + d_j of every pair by
+    // kappa max(h_i, h_j) (skin - growth).
+    bool valid = growth < skin;
+    for (std::size_t i = 0; i < n && valid; ++i) {
       double d2 = 0.0;
       for (int d = 0; d < D; ++d) {
         const double t = s_.x[i * D + d] - x_build_[i * D + d];
         d2 += t * t;
       }
-      d2max = std::max(d2max, d2);
-      growth = std::max(growth, s_.h[i] / h_build_[i] - 1.0);
+      const double allowed = 0.5 * kappa * h_build_[i] * (skin - growth);
+      valid = d2 <= allowed * allowed;
     }
-    const bool valid = 2.0 * std::sqrt(d2max) <= kappa * h_build_min_ * (skin - growth);
     return !dom_.any(!valid);
   }
 
@@ -191,8 +197,7 @@ private:
     nl_.build<D>(s_.x.data(), h_search_.data(), s_.size(), 0, n, kappa);
     x_build_.assign(s_.x.begin(), s_.x.begin() + static_cast<std::ptrdiff_t>(n * D));
     h_build_.assign(s_.h.begin(), s_.h.begin() + static_cast<std::ptrdiff_t>(n));
-    h_build_min_ = dom_.min(n > 0 ? *std::min_element(h_build_.begin(), h_build_.end())
-                                  : std::numeric_limits<double>::max());
+
     built_ = true;
     ++builds_;
   }
@@ -254,7 +259,6 @@ private:
   neighbour::CellList nl_;
   PhaseTimes times_;
   std::vector<double> x_build_, h_build_, h_search_;
-  double h_build_min_ = 0.0;
   std::vector<double> work_;
   double imbalance_ = 0.0;
   parallel::RepartitionReport last_repartition_;
