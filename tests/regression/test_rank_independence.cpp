@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <string>
 
 #include "shard/app/simulation.hpp"
 #include "shard/config/deck.hpp"
@@ -19,6 +20,14 @@
 using namespace shard;
 
 namespace {
+
+// The ideal gas of every deck below.
+const std::string gas_material = R"(
+[[material]]
+name = "gas"
+density = 1.0
+eos = { type = "ideal-gas", gamma = 1.4 }
+)";
 
 struct Row {
   std::vector<double> x, v;
@@ -138,16 +147,13 @@ TEST(RankIndependence, Noh2DWithXsphAndContinuity) {
 }
 
 TEST(RankIndependence, PeriodicBoxAcrossRanks) {
-  auto cfg = config::parse_deck(R"(
+  auto cfg = config::parse_deck(std::string(R"(
 [run]
 title = "periodic 3D blast"
 geometry = "3d"
 end_time = 1.0
 
-[[material]]
-name = "gas"
-density = 1.0
-eos = { type = "ideal-gas", gamma = 1.4 }
+)") + gas_material + R"(
 
 [[body]]
 material = "gas"
@@ -192,16 +198,13 @@ normal = [0.0, 0.0, -1.0]
 // the box, halos grow and the domain repartitions and migrates particles. Every particle must
 // survive exactly once, with mass and momentum unchanged.
 TEST(RankIndependence, MigrationKeepsEveryParticleOnce) {
-  auto cfg = config::parse_deck(R"(
+  auto cfg = config::parse_deck(std::string(R"(
 [run]
 title = "periodic shear"
 geometry = "2d"
 end_time = 3.0
 
-[[material]]
-name = "gas"
-density = 1.0
-eos = { type = "ideal-gas", gamma = 1.4 }
+)") + gas_material + R"(
 
 [[body]]
 material = "gas"
@@ -263,16 +266,13 @@ max = 1.0
 
 // More ranks than particles: some ranks own nothing, the run must still be correct.
 TEST(RankIndependence, TinyProblemWithEmptyRanks) {
-  auto cfg = config::parse_deck(R"(
+  auto cfg = config::parse_deck(std::string(R"(
 [run]
 title = "three particles"
 geometry = "1d"
 end_time = 0.05
 
-[[material]]
-name = "gas"
-density = 1.0
-eos = { type = "ideal-gas", gamma = 1.4 }
+)") + gas_material + R"(
 
 [[body]]
 material = "gas"

@@ -10,35 +10,35 @@ using namespace shard::kernel;
 
 namespace {
 
-// Integral of W over R^d by the radial quadrature: int_0^{2h} W(r) S_d r^{d-1} dr with composite
-// Simpson's rule, S_1 = 2, S_2 = 2 pi, S_3 = 4 pi.
-template <class K> double integral_of_w(double h) {
-  constexpr int d = K::dim;
-  const double surface = d == 1 ? 2.0 : (d == 2 ? 2.0 * std::numbers::pi : 4.0 * std::numbers::pi);
+// Composite Simpson's rule for int_0^R f(r) dr.
+template <class F> double simpson(F&& f, double R) {
   const int n = 20000;
-  const double R = K::support * h, dr = R / n;
+  const double dr = R / n;
   double s = 0.0;
   for (int k = 0; k <= n; ++k) {
-    const double r = k * dr;
     const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-    s += w * K::w(r, h) * surface * std::pow(r, d - 1);
+    s += w * f(k * dr);
   }
   return s * dr / 3.0;
+}
+
+// Surface of the unit sphere in d dimensions: S_1 = 2, S_2 = 2 pi, S_3 = 4 pi.
+constexpr double unit_surface(int d) {
+  return d == 1 ? 2.0 : (d == 2 ? 2.0 * std::numbers::pi : 4.0 * std::numbers::pi);
+}
+
+// Integral of W over R^d by the radial quadrature int_0^{2h} W(r) S_d r^{d-1} dr.
+template <class K> double integral_of_w(double h) {
+  constexpr int d = K::dim;
+  return simpson([&](double r) { return K::w(r, h) * unit_surface(d) * std::pow(r, d - 1); },
+                 K::support * h);
 }
 
 // Gradient consistency: int x_a dW/dx_b dV = -delta_ab, radially -S_d/d int r^d dW/dr dr = 1.
 template <class K> double gradient_moment(double h) {
   constexpr int d = K::dim;
-  const double surface = d == 1 ? 2.0 : (d == 2 ? 2.0 * std::numbers::pi : 4.0 * std::numbers::pi);
-  const int n = 20000;
-  const double R = K::support * h, dr = R / n;
-  double s = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    const double r = k * dr;
-    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-    s += w * K::dw_dr(r, h) * std::pow(r, d);
-  }
-  return -surface / d * s * dr / 3.0;
+  return -unit_surface(d) / d *
+         simpson([&](double r) { return K::dw_dr(r, h) * std::pow(r, d); }, K::support * h);
 }
 
 // Derivative against a central difference of W.
