@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "shard/config/deck.hpp"
+#include "shard/setup/problem_setup.hpp"
 #include "shard/version.hpp"
 
 namespace shard::app {
@@ -113,8 +114,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     fail("the dimension of the particles does not match the deck's geometry");
   // Every field of the store this deck makes must be there, with its components.
   core::ParticleStore probe(c.contents.header.dimension);
-  if (config::solid_mechanics(c.cfg))
-    probe.enable_solid();
+  setup::register_fields(c.cfg, probe);
   for (const auto& f : probe.fields()) {
     const auto it = c.contents.components.find(f.name);
     if (it == c.contents.components.end())

@@ -98,8 +98,7 @@ std::string format_seconds(double s) {
 Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
     : cfg_(std::move(cfg)), options_(options), domain_(comm),
       store_(config::dimension(cfg_.run.geometry)) {
-  if (config::solid_mechanics(cfg_))
-    store_.enable_solid();
+  setup::register_fields(cfg_, store_);
   setup::build_particles(cfg_, store_);
   domain_.distribute_initial(store_);
   propagator_ = integrate::make_propagator(cfg_, store_, domain_);
@@ -109,8 +108,7 @@ Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
 Simulation::Simulation(Checkpoint checkpoint, MPI_Comm comm, RunOptions options)
     : cfg_(std::move(checkpoint.cfg)), options_(options), domain_(comm),
       store_(config::dimension(cfg_.run.geometry)) {
-  if (config::solid_mechanics(cfg_))
-    store_.enable_solid();
+  setup::register_fields(cfg_, store_);
   start_from(checkpoint);
   resumed_ = true;
   resume_ = checkpoint.state;

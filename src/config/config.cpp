@@ -1,5 +1,7 @@
 #include "shard/config/config.hpp"
 
+#include <algorithm>
+
 namespace shard::config {
 
 int dimension(Geometry g) {
@@ -27,7 +29,30 @@ bool solid_mechanics(const Config& cfg) {
     if (b.type == BoundaryType::wall && b.friction > 0.0)
       return true;
   for (const auto& m : cfg.materials)
-    if (m.strength.type != StrengthType::hydrodynamic || m.artificial_stress.epsilon > 0.0)
+    if (m.strength.type != StrengthType::hydrodynamic || m.artificial_stress.epsilon > 0.0 ||
+        m.damage.type != DamageType::none)
+      return true;
+  return false;
+}
+
+bool damage_models(const Config& cfg) {
+  for (const auto& m : cfg.materials)
+    if (m.damage.type != DamageType::none)
+      return true;
+  return false;
+}
+
+int max_flaws(const Config& cfg) {
+  int n = 0;
+  for (const auto& m : cfg.materials)
+    if (m.damage.type == DamageType::grady_kipp)
+      n = std::max(n, m.damage.grady_kipp.max_flaws);
+  return n;
+}
+
+bool cagnoux_glenn(const Config& cfg) {
+  for (const auto& m : cfg.materials)
+    if (m.damage.type == DamageType::cagnoux_glenn)
       return true;
   return false;
 }

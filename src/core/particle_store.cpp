@@ -50,6 +50,23 @@ void ParticleStore::enable_solid() {
   add("contact_normal", dim_, "1/m", contact_normal);
 }
 
+void ParticleStore::enable_damage(int max_flaws, bool cagnoux_glenn) {
+  if (!solid_)
+    throw std::logic_error("ParticleStore::enable_damage: call enable_solid first");
+  if (n_total_ != 0)
+    throw std::logic_error("ParticleStore::enable_damage: the store already has particles");
+  if (max_flaws > 0 && max_flaws_ == 0) {
+    max_flaws_ = max_flaws;
+    add("flaw_strain", max_flaws, "1", flaw_strain);
+    add("flaw_count", 1, "1", flaw_count);
+    add("active_flaws", 1, "1", active_flaws);
+  }
+  if (cagnoux_glenn && find("fracture_threshold") == nullptr) {
+    add("fracture_threshold", 1, "Pa", fracture_threshold);
+    add("fragment_size", 1, "m", fragment_size);
+  }
+}
+
 void ParticleStore::add(const std::string& name, int components, const std::string& unit,
                         std::vector<double>& data) {
   registry_.push_back({name, components, unit, &data});

@@ -83,6 +83,16 @@ void contact_force(const core::ParticleStore& s, const double* m, std::size_t i,
   du += 0.5 * visc_mg * xn * vn + (ft > 0.0 ? 0.5 * ft * vt_norm / m[i] : 0.0);
 }
 
+// Sum exclusion: one member fully damaged (with its material's flag) and the pair in tension.
+bool separated(const core::ParticleStore& s, const ForceParameters& params, std::size_t i,
+               std::size_t j) {
+  const auto excluded = [&](std::size_t k) {
+    return params.damage[k] >= 1.0 &&
+           params.sum_exclusion[static_cast<std::size_t>(s.material[k])] != 0;
+  };
+  return (excluded(i) || excluded(j)) && s.p[i] + s.p[j] < 0.0;
+}
+
 } // namespace
 
 template <int D, class Shape, bool Solid>
@@ -179,6 +189,8 @@ double momentum_energy(core::ParticleStore& s, const neighbour::CellList& nl,
           contact_force<D>(s, m, i, j, dx, dv, r, mg * visc, params, acc, du);
           continue;
         }
+        if (params.damage != nullptr && separated(s, params, i, j))
+          continue;
         // dv_i/dt = sum_j m_j (A_i + A_j + f_ij^n (R_i + R_j) - Pi_ij I) gW_ij
         // du_i/dt = -sum_j m_j v_ij . (A_i + (f_ij^n (R_i + R_j) - Pi_ij I)/2) gW_ij
         const double* Ai = &A[i * D * D];

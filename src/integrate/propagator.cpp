@@ -16,6 +16,7 @@
 #include "shard/integrate/state_check.hpp"
 #include "shard/integrate/time_step.hpp"
 #include "shard/kernel/kernel.hpp"
+#include "shard/material/damage/damage_response.hpp"
 #include "shard/material/solid_response.hpp"
 #include "shard/neighbour/cell_list.hpp"
 #include "shard/neighbour/space_filling_curve.hpp"
@@ -33,7 +34,8 @@ constexpr long min_builds_between_repartitions = 10;
 template <int D, class Shape> class HydroPropagator final : public Propagator {
 public:
   HydroPropagator(const config::Config& cfg, core::ParticleStore& s, parallel::Domain& dom)
-      : cfg_(cfg), s_(s), dom_(dom), ghosts_(with_axis(cfg), D), solid_(cfg.materials) {
+      : cfg_(cfg), s_(s), dom_(dom), ghosts_(with_axis(cfg), D), solid_(cfg.materials),
+        damage_(cfg, kappa) {
     for (const auto& m : cfg.materials)
       eos_.push_back(material::make_equation_of_state(m.eos));
     params_.viscosity = cfg.sph.viscosity;
@@ -45,6 +47,7 @@ public:
 
     params_.contact_stiffness = cfg.contact.stiffness;
     params_.contact_friction = cfg.contact.friction;
+    params_.sum_exclusion = damage_.sum_exclusion();
     params_.artificial_stress = solid_.artificial_stress();
     params_.artificial_stress_exponent = solid_.artificial_stress_exponents();
     params_.h_over_dx = cfg.sph.h_over_dx;
@@ -110,8 +113,13 @@ public:
       core::ScopedTimer t(times_.eos);
       solid_.plastic_return(s_, true, dt);
     }
+    double dt_damage = std::numeric_limits<double>::infinity();
+    if (damage_.any()) {
+      core::ScopedTimer t(times_.eos);
+      dt_damage = dom_.min(damage_.advance(s_, velocity_gradient_, dt));
+    }
     check_all();
-    return std::min(dt_next, cfg_.time.max_growth * dt);
+    return std::min({dt_next, cfg_.time.max_growth * dt, dt_damage});
   }
 
   PhaseTimes times() const override {
@@ -174,6 +182,8 @@ private:
       s_.p[i] = st.p;
       s_.cs[i] = st.cs;
     }
+    if (damage_.any())
+      damage_.reduce_tension(s_);
     if (s_.solid())
       solid_.longitudinal_sound_speed(s_);
   }
@@ -329,8 +339,10 @@ private:
       core::ScopedTimer t(times_.neighbours);
       // Smoothing length from density: h = eta (m / rho)^(1/d), with the mass per radian
       // m / (2 pi r) in the axisymmetric geometry.
+      // Smoothing-length separation shrinks the h of damaged particles.
       for (std::size_t i = 0; i < s_.n_real(); ++i)
-        s_.h[i] = cfg_.sph.h_over_dx * std::pow(planar_mass(i) / s_.rho[i], 1.0 / D);
+        s_.h[i] = cfg_.sph.h_over_dx * std::pow(planar_mass(i) / s_.rho[i], 1.0 / D) *
+                  (damage_.any() ? damage_.smoothing_length_factor(s_, i) : 1.0);
       if (lists_valid()) {
         dom_.update_halo(s_, {{&s_.x, D}, {&s_.v, D}, {&s_.h, 1}, {&s_.active, 1}});
         ghosts_.follow_sources(s_, {&s_.h, &s_.active}, {&s_.v});
@@ -364,10 +376,17 @@ private:
         s_, {{&s_.rho, 1}, {&s_.p, 1}, {&s_.cs, 1}, {&s_.div_v, 1}, {&s_.curl_v, 1}, {&s_.u, 1}});
     ghosts_.refresh(s_, {&s_.rho, &s_.p, &s_.cs, &s_.div_v, &s_.curl_v, &s_.u}, {});
     if (s_.solid()) {
-      dom_.update_halo(
-          s_, {{&s_.stress_deviator, 6}, {&s_.artificial_stress, 6}, {&s_.gradient_correction, 6}});
-      ghosts_.refresh(s_, {}, {},
+      std::vector<parallel::FieldRef> fields{
+          {&s_.stress_deviator, 6}, {&s_.artificial_stress, 6}, {&s_.gradient_correction, 6}};
+      std::vector<std::vector<double>*> scalars;
+      if (damage_.any()) {
+        fields.push_back({&s_.damage, 1});
+        scalars.push_back(&s_.damage);
+      }
+      dom_.update_halo(s_, fields);
+      ghosts_.refresh(s_, scalars, {},
                       {&s_.stress_deviator, &s_.artificial_stress, &s_.gradient_correction});
+      params_.damage = damage_.uses_sum_exclusion() ? s_.damage.data() : nullptr;
     }
     double dt_courant;
     {
@@ -396,6 +415,7 @@ private:
   parallel::Domain& dom_;
   boundary::GhostBoundaries ghosts_;
   material::SolidResponse solid_;
+  material::DamageResponse damage_;
   std::vector<std::unique_ptr<material::EquationOfState>> eos_;
   std::vector<double> velocity_gradient_; // 3 x 3 per real particle, solid form
   hydro::ForceParameters params_;

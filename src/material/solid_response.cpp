@@ -1,5 +1,6 @@
 #include "shard/material/solid_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -9,10 +10,17 @@ namespace shard::material {
 SolidResponse::SolidResponse(const std::vector<config::Material>& materials) {
   for (const auto& m : materials) {
     models_.push_back(make_strength_model(m.strength));
+    scaled_shear_modulus_.push_back(m.damage.scale_shear_modulus);
     epsilon_.push_back(m.artificial_stress.epsilon);
     exponent_.push_back(m.artificial_stress.exponent);
     artificial_stress_ = artificial_stress_ || m.artificial_stress.epsilon > 0.0;
   }
+}
+
+double SolidResponse::shear_modulus(const core::ParticleStore& s, std::size_t i) const {
+  const auto mat = static_cast<std::size_t>(s.material[i]);
+  const double G = models_[mat]->shear_modulus();
+  return scaled_shear_modulus_[mat] ? G * (1.0 - std::clamp(s.damage[i], 0.0, 1.0)) : G;
 }
 
 void SolidResponse::longitudinal_sound_speed(core::ParticleStore& s) const {
@@ -32,7 +40,7 @@ void SolidResponse::plastic_return(core::ParticleStore& s, bool commit, double d
     s.temperature[i] = T;
     const StrengthState state{s.plastic_strain[i], s.strain_rate[i], T, s.damage[i]};
     auto S = SymmetricTensor::load(&s.stress_deviator[i * 6]);
-    const double dep = radial_return(S, model->yield_stress(state), model->shear_modulus());
+    const double dep = radial_return(S, model->yield_stress(state), shear_modulus(s, i));
     S.store(&s.stress_deviator[i * 6]);
     if (commit) {
       s.plastic_strain[i] += dep;
@@ -76,9 +84,11 @@ void SolidResponse::stress_rate(core::ParticleStore& s,
         L[a][b] = velocity_gradient[i * 9 + a * 3 + b];
     SymmetricTensor rate;
     if (model != nullptr) {
-      rate = jaumann_stress_rate(SymmetricTensor::load(&s.stress_deviator[i * 6]), L,
-                                 model->shear_modulus());
       s.strain_rate[i] = equivalent_strain_rate(strain_rate(L));
+      // A fully damaged particle carries no deviatoric stress.
+      if (s.damage[i] < 1.0)
+        rate = jaumann_stress_rate(SymmetricTensor::load(&s.stress_deviator[i * 6]), L,
+                                   shear_modulus(s, i));
     }
     rate.store(&s.dS_dt[i * 6]);
   }

@@ -5,24 +5,18 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "shard/core/counter_random.hpp"
+#include "shard/material/damage/flaw_seeding.hpp"
 #include "shard/setup/lattice.hpp"
 #include "shard/setup/shapes.hpp"
 
 namespace shard::setup {
 
-namespace {
-// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-} // namespace
-
-double counter_uniform(std::uint64_t seed, std::int64_t id, std::uint64_t stream) {
-  const std::uint64_t k = mix(mix(mix(seed) ^ static_cast<std::uint64_t>(id)) ^ stream);
-  return static_cast<double>(k >> 11) * 0x1.0p-53;
+void register_fields(const config::Config& cfg, core::ParticleStore& s) {
+  if (config::solid_mechanics(cfg))
+    s.enable_solid();
+  if (config::damage_models(cfg))
+    s.enable_damage(config::max_flaws(cfg), config::cagnoux_glenn(cfg));
 }
 
 void build_particles(const config::Config& cfg, core::ParticleStore& s) {
@@ -69,7 +63,8 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
     for (std::size_t d = 0; d < D; ++d) {
       double xd = made[i].x[d];
       if (body.jitter > 0.0)
-        xd += body.jitter * body.spacing * (2.0 * counter_uniform(cfg.run.seed, s.id[i], d) - 1.0);
+        xd += body.jitter * body.spacing *
+              (2.0 * core::counter_uniform(cfg.run.seed, s.id[i], d) - 1.0);
       s.x[i * D + d] = xd;
       if (body.radial_velocity) {
         const double t = xd - body.radial_velocity->center[d];
@@ -137,6 +132,7 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
       s.u[nearest] += dep.energy / s.m[nearest];
     }
   }
+  material::seed_damage(cfg, s);
 }
 
 } // namespace shard::setup

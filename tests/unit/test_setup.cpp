@@ -6,6 +6,7 @@
 #include <set>
 
 #include "shard/config/deck.hpp"
+#include "shard/core/counter_random.hpp"
 #include "shard/setup/lattice.hpp"
 #include "shard/setup/problem_setup.hpp"
 #include "shard/setup/shapes.hpp"
@@ -139,7 +140,7 @@ TEST(Setup, JitterIsBoundedAndDependsOnlyOnSeedAndId) {
   // The counter-based deviate is uniform on [0, 1): its mean over many ids is 1/2.
   double mean = 0.0;
   for (int id = 0; id < 100000; ++id)
-    mean += setup::counter_uniform(7, id, 0);
+    mean += core::counter_uniform(7, id, 0);
   EXPECT_NEAR(mean / 100000, 0.5, 0.005);
 }
 

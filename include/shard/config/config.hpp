@@ -21,6 +21,9 @@ enum class ShapeType { segment, rectangle, disk, annulus, box, sphere, cylinder,
 enum class EosType { ideal_gas, mie_gruneisen, us_up, tillotson };
 enum class StrengthType { hydrodynamic, elastic, elastic_plastic, johnson_cook };
 enum class BoundaryType { reflecting, periodic, wall, clamped };
+enum class DamageType { none, grady_kipp, cagnoux_glenn, johnson_cook };
+enum class FlawSeeding { sphsf, benz_asphaug };
+enum class Separation { none, sum_exclusion, smoothing_length };
 
 int dimension(Geometry g);
 bool cylindrical(Geometry g);
@@ -65,6 +68,8 @@ struct TimeSection {
   double max_growth = 1.1;    // dt_{n+1} <= max_growth dt_n
   double dt_initial = 0.0;    // s, 0: from the limits
   double dt_min = 0.0;        // s, 0: no floor check
+  // dt <= damage_factor (D^(1/d) + 0.1) / |d D^(1/d)/dt| where damage grows.
+  double damage_factor = 0.5;
 };
 
 struct OutputSection {
@@ -149,12 +154,49 @@ struct ArtificialStressParameters {
   double exponent = 4.0; // n of f_ij^n, f_ij = W(r_ij)/W(dx), > 0
 };
 
+// Grady-Kipp / Benz-Asphaug damage growth from Weibull flaws (deck damage type "grady-kipp").
+// n(eps) = k eps^m flaws per unit volume activate at a tensile strain <= eps.
+struct GradyKippParameters {
+  FlawSeeding seeding = FlawSeeding::sphsf;
+  double weibull_k = 0.0;    // 1/m^3, > 0
+  double weibull_m = 0.0;    // Weibull modulus, > 0
+  double flaw_density = 0.0; // 1/m^3, mean flaws per unit volume (SPHSF), > 0
+  int max_flaws = 10;        // the weakest kept per particle, >= 1
+  bool flaw_limiter = true;  // D <= n_active / n_flaws (Benz & Asphaug 1994)
+};
+
+// Cagnoux-Glenn damage as Shard interprets it (theory manual, section 13): onset at a scattered
+// tensile threshold, then growth at the crack speed over the Glenn-Chudnovsky fragment size.
+struct CagnouxGlennParameters {
+  double threshold_stress = 0.0;    // Pa, mean onset stress, > 0
+  double threshold_variation = 0.1; // +- fraction of uniform scatter, 0 <= x < 1
+  double fracture_toughness = 0.0;  // Pa m^(1/2), K_IC, > 0
+};
+
+// Johnson & Cook (1985) failure strain (deck damage type "johnson-cook").
+struct JohnsonCookFailureParameters {
+  double D1 = 0.0, D2 = 0.0, D3 = 0.0, D4 = 0.0, D5 = 0.0;
+  double reference_strain_rate = 1.0; // 1/s, > 0 (default: the strength's, else 1)
+};
+
+struct DamageParameters {
+  DamageType type = DamageType::none;
+  double crack_speed = 0.4;         // crack growth speed over the longitudinal sound speed, > 0
+  int crack_dimension = 3;          // d of the D^(1/d) growth law: 3, or 2 in planar 2D
+  bool scale_shear_modulus = false; // G (1 - D) instead of a constant G
+  Separation separation = Separation::none;
+  GradyKippParameters grady_kipp;
+  CagnouxGlennParameters cagnoux_glenn;
+  JohnsonCookFailureParameters johnson_cook;
+};
+
 struct Material {
   std::string name;
   double density = 0.0; // kg/m^3, reference density, > 0
   EosParameters eos;
   StrengthParameters strength;
   ArtificialStressParameters artificial_stress;
+  DamageParameters damage;
   SourcePosition where;
 };
 
@@ -257,5 +299,10 @@ struct Config {
 // Whether the run needs the stress-tensor form of the equations: a material with strength or
 // artificial stress, or the kernel-gradient correction.
 bool solid_mechanics(const Config& cfg);
+// Whether any material has a damage model; the most flaws kept per particle (0: no flaws); and
+// whether any material has Cagnoux-Glenn damage.
+bool damage_models(const Config& cfg);
+int max_flaws(const Config& cfg);
+bool cagnoux_glenn(const Config& cfg);
 
 } // namespace shard::config

@@ -10,7 +10,7 @@ namespace shard::core {
 
 struct FieldInfo {
   std::string name;
-  int components; // 1 or the dimension
+  int components; // 1, the dimension, 6 (symmetric tensors) or more (flaws)
   std::string unit;
   std::vector<double>* data;
 };
@@ -23,6 +23,10 @@ public:
   // the particles are made, when any material has strength.
   void enable_solid();
   bool solid() const { return solid_; }
+  // Registers the fields of the damage models (after enable_solid): with max_flaws > 0 the
+  // flaws of the Grady-Kipp model, with cagnoux_glenn the onset threshold and fragment size.
+  void enable_damage(int max_flaws, bool cagnoux_glenn);
+  int max_flaws() const { return max_flaws_; }
 
   int dim() const { return dim_; }
   std::size_t size() const { return n_total_; }  // owned + ghosts
@@ -78,6 +82,12 @@ public:
   std::vector<double> artificial_stress;    // R_i of Gray et al. 2001, Pa/(kg/m^3)^2
   std::vector<double> gradient_correction;  // renormalisation matrix L_i (symmetric)
   std::vector<double> contact_normal;       // towards the other bodies (dim components)
+  // Damage (registered by enable_damage).
+  std::vector<double> flaw_strain;        // activation strains, ascending (max_flaws components)
+  std::vector<double> flaw_count;         // flaws drawn in the particle (before keeping max_flaws)
+  std::vector<double> active_flaws;       // flaws whose activation strain the strain exceeds
+  std::vector<double> fracture_threshold; // Pa, Cagnoux-Glenn onset stress
+  std::vector<double> fragment_size;      // m, Glenn-Chudnovsky size at onset, 0 before
 
 private:
   void add(const std::string& name, int components, const std::string& unit,
@@ -86,6 +96,7 @@ private:
 
   int dim_;
   bool solid_ = false;
+  int max_flaws_ = 0;
   std::size_t n_real_ = 0;
   std::size_t n_total_ = 0;
   std::vector<FieldInfo> registry_;

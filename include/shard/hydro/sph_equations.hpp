@@ -64,6 +64,11 @@ struct ForceParameters {
   // density_sums); the pair terms use eta = 2 pi r rho in place of rho, and the hoop terms are
   // added (theory manual, section 12). nullptr in planar geometry.
   const double* ring = nullptr;
+  // Solid form only: sum exclusion of fully damaged particles (seed 000). With `damage` set (the
+  // store's damage of every particle present), a pair is left out of the sums when one member
+  // has D >= 1 and its material's flag is set, and p_i + p_j < 0.
+  const double* damage = nullptr;
+  std::vector<char> sum_exclusion; // per material
   // Solid form only: contact between bodies ([contact]).
   bool contact = false;
   double contact_stiffness = 1.0;
@@ -105,6 +110,10 @@ struct ForceParameters {
 // tangential relative velocity v_t = v_ij - (v_ij . n_ij) n_ij,
 // |F_t| = min(mu |F_n + F_visc|, mu_ij |v_t| / dt_ij) (F_visc the viscous push along n_ij); the
 // work of friction heats both particles equally.
+//
+// Sum exclusion (solid form, `damage`): a pair with a fully damaged member whose material asks for
+// it takes no part in any of the sums while p_i + p_j < 0: the particle resists compression but
+// not tension (seed 000).
 //
 // Inactive particles (the store's `active` flag 0) take no part: their rates are zero and they
 // are no one's neighbours.

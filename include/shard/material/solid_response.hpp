@@ -36,7 +36,11 @@ public:
   void stress_rate(core::ParticleStore& s, const std::vector<double>& velocity_gradient) const;
 
 private:
+  // G of particle i: the material's, or G (1 - D) where the damage scales it.
+  double shear_modulus(const core::ParticleStore& s, std::size_t i) const;
+
   std::vector<std::unique_ptr<StrengthModel>> models_;
+  std::vector<char> scaled_shear_modulus_;
   std::vector<double> epsilon_, exponent_;
   bool artificial_stress_ = false;
 };

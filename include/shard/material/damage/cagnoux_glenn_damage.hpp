@@ -1,0 +1,34 @@
+#pragma once
+// Cagnoux-Glenn damage as Shard interprets it (theory manual, section 13.3). The SPHINX model
+// of that name (seed 000: a threshold stress with a +-10% random variation per particle, then
+// time-dependent growth) is defined in reports that are not public; Shard builds it from the
+// known pieces, and every part below that is not from a cited source is an assumption:
+//   - onset (Shard): when sigma_1 / (1 - D) first reaches the particle's threshold
+//     sigma_c,i = sigma_c (1 + x (2 U_i - 1)), U_i uniform from (seed, id) (flaw_seeding.hpp);
+//   - fragment size (Glenn & Chudnovsky 1986, J. Appl. Phys. 59, 1379): at onset, from the
+//     energy balance of a fragment of size s at the tensile strain rate e,
+//       s = (4/e) sqrt(alpha/3) sinh(phi/3),  phi = asinh(beta (3/alpha)^(3/2)),
+//       alpha = 3 sigma_c^2 / (rho E),         beta = 3 K_IC^2 e / (2 rho^2 c^2),  c^2 = E/rho,
+//     which tends to Grady's (24 K_IC^2 / (rho c e)^2)^(1/3) at high rates and to
+//     2 K_IC^2 / sigma_c^2 at low rates;
+//   - growth (Shard): cracks nucleated a distance s apart run at c_g = crack_speed c_L and join
+//     when they have crossed s/2, d(D^(1/d))/dt = 2 c_g / s, while sigma_1 > 0.
+#include "shard/material/damage/damage_model.hpp"
+
+namespace shard::material {
+
+// s of Glenn & Chudnovsky (m) for the onset stress sigma_c (Pa), K_IC (Pa m^(1/2)), rho, E and
+// the tensile strain rate (1/s, the low-rate limit for rate <= 0).
+double glenn_chudnovsky_size(double sigma_c, double toughness, double rho, double E,
+                             double strain_rate);
+
+class CagnouxGlennDamage final : public DamageModel {
+public:
+  explicit CagnouxGlennDamage(const config::DamageParameters& p) : p_(p) {}
+  double advance(core::ParticleStore& s, std::size_t i, const DamageStep& step) const override;
+
+private:
+  config::DamageParameters p_;
+};
+
+} // namespace shard::material

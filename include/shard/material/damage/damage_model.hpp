@@ -1,0 +1,50 @@
+#pragma once
+// A damage model: how the scalar damage D of one particle (the fraction of its volume relieved
+// of stress by cracks, 0 intact .. 1 fully damaged) grows over a time step from the particle's
+// state. Point-wise, no particle loops; chosen by the deck's [material.damage] `type`.
+#include <limits>
+#include <memory>
+
+#include "shard/config/config.hpp"
+#include "shard/core/particle_store.hpp"
+#include "shard/material/strength/symmetric_tensor.hpp"
+
+namespace shard::material {
+
+// What a model needs besides the particle's fields.
+struct DamageStep {
+  double dt = 0.0;                  // s
+  double support_radius = 0.0;      // m, kappa h of the particle's kernel
+  double shear_modulus = 0.0;       // Pa, of the intact material
+  double tensile_strain_rate = 0.0; // 1/s, largest principal value of sym(grad v)
+  double damage_factor = 0.5;       // the [time] damage_factor
+};
+
+class DamageModel {
+public:
+  virtual ~DamageModel() = default;
+  // Advance D (s.damage[i]) over step.dt from the end-of-step state of real particle i; returns
+  // the largest time step that the damage rate allows (+inf where it does not grow).
+  virtual double advance(core::ParticleStore& s, std::size_t i, const DamageStep& step) const = 0;
+};
+
+// The stress sigma = S - p I of particle i (3 x 3; theta-theta is zz in the axisymmetric
+// geometry) and its largest principal value, positive in tension.
+SymmetricTensor cauchy_stress(const core::ParticleStore& s, std::size_t i);
+double largest_principal_value(const SymmetricTensor& t);
+
+// Young's modulus E = 9 K G / (3 K + G) of particle i, with the bulk modulus from its
+// (longitudinal) sound speed, K = rho c_L^2 - 4 G / 3.
+double young_modulus(const core::ParticleStore& s, std::size_t i, double shear_modulus);
+
+// One explicit step of crack growth d(D^(1/d))/dt = rate (a constant over the step; rate >= 0),
+// with D capped by `cap` (<= 1) and never decreasing. Returns the time-step limit
+//   dt <= damage_factor (D^(1/d) + 0.1) / rate
+// (+inf for rate = 0): D^(1/d) may grow by a fraction of itself per step, and by at most
+// 0.1 damage_factor from zero.
+double grow_damage(double& D, double rate, double cap, int d, const DamageStep& step);
+
+// nullptr for no damage.
+std::unique_ptr<DamageModel> make_damage_model(const config::Material& material);
+
+} // namespace shard::material

@@ -1,0 +1,39 @@
+#include "shard/material/damage/cagnoux_glenn_damage.hpp"
+
+#include <cmath>
+
+namespace shard::material {
+
+double glenn_chudnovsky_size(double sigma_c, double toughness, double rho, double E,
+                             double strain_rate) {
+  const double low_rate = 2.0 * toughness * toughness / (sigma_c * sigma_c);
+  if (!(strain_rate > 0.0))
+    return low_rate;
+  const double c2 = E / rho;
+  const double alpha = 3.0 * sigma_c * sigma_c / (rho * E);
+  const double beta = 3.0 * toughness * toughness * strain_rate / (2.0 * rho * rho * c2);
+  const double b = beta * std::pow(3.0 / alpha, 1.5);
+  // s = (4/e) sqrt(alpha/3) sinh(asinh(b)/3) = low_rate * 3 sinh(asinh(b)/3) / b.
+  return b > 1e-6 ? low_rate * 3.0 * std::sinh(std::asinh(b) / 3.0) / b : low_rate;
+}
+
+double CagnouxGlennDamage::advance(core::ParticleStore& s, std::size_t i,
+                                   const DamageStep& step) const {
+  double& D = s.damage[i];
+  if (D >= 1.0)
+    return std::numeric_limits<double>::infinity();
+  const double sigma_1 = largest_principal_value(cauchy_stress(s, i));
+  if (s.fragment_size[i] == 0.0) {
+    if (sigma_1 < (1.0 - D) * s.fracture_threshold[i])
+      return std::numeric_limits<double>::infinity();
+    s.fragment_size[i] = glenn_chudnovsky_size(
+        s.fracture_threshold[i], p_.cagnoux_glenn.fracture_toughness, s.rho[i],
+        young_modulus(s, i, step.shear_modulus), step.tensile_strain_rate);
+  }
+  if (!(sigma_1 > 0.0))
+    return std::numeric_limits<double>::infinity();
+  const double rate = 2.0 * p_.crack_speed * s.cs[i] / s.fragment_size[i];
+  return grow_damage(D, rate, 1.0, p_.crack_dimension, step);
+}
+
+} // namespace shard::material

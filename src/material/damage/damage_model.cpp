@@ -1,0 +1,61 @@
+#include "shard/material/damage/damage_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "shard/material/damage/cagnoux_glenn_damage.hpp"
+#include "shard/material/damage/grady_kipp_damage.hpp"
+#include "shard/material/damage/johnson_cook_failure.hpp"
+
+namespace shard::material {
+
+SymmetricTensor cauchy_stress(const core::ParticleStore& s, std::size_t i) {
+  auto sigma = SymmetricTensor::load(&s.stress_deviator[i * 6]);
+  for (int k = 0; k < 3; ++k)
+    sigma[k] -= s.p[i];
+  return sigma;
+}
+
+double largest_principal_value(const SymmetricTensor& t) {
+  Eigen::Matrix3d m;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      m(a, b) = t.at(a, b);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(m, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues()(2);
+}
+
+double young_modulus(const core::ParticleStore& s, std::size_t i, double shear_modulus) {
+  const double G = shear_modulus;
+  const double K = std::max(s.rho[i] * s.cs[i] * s.cs[i] - 4.0 * G / 3.0, 0.0);
+  return 9.0 * K * G / (3.0 * K + G);
+}
+
+double grow_damage(double& D, double rate, double cap, int d, const DamageStep& step) {
+  if (!(rate > 0.0))
+    return std::numeric_limits<double>::infinity();
+  const double root = std::pow(D, 1.0 / d);
+  const double grown = std::pow(root + rate * step.dt, d);
+  D = std::max(D, std::min({grown, cap, 1.0}));
+  return step.damage_factor * (root + 0.1) / rate;
+}
+
+std::unique_ptr<DamageModel> make_damage_model(const config::Material& material) {
+  const auto& d = material.damage;
+  switch (d.type) {
+  case config::DamageType::none:
+    return nullptr;
+  case config::DamageType::grady_kipp:
+    return std::make_unique<GradyKippDamage>(d);
+  case config::DamageType::cagnoux_glenn:
+    return std::make_unique<CagnouxGlennDamage>(d);
+  case config::DamageType::johnson_cook:
+    return std::make_unique<JohnsonCookFailure>(d.johnson_cook, material.strength);
+  }
+  return nullptr;
+}
+
+} // namespace shard::material

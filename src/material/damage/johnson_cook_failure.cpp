@@ -1,0 +1,38 @@
+#include "shard/material/damage/johnson_cook_failure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shard::material {
+
+double johnson_cook_failure_strain(const config::JohnsonCookFailureParameters& p,
+                                   double triaxiality, double strain_rate, double t_star) {
+  const double rate_ratio = strain_rate / p.reference_strain_rate;
+  const double rate = rate_ratio > 1.0 ? 1.0 + p.D4 * std::log(rate_ratio) : 1.0;
+  return (p.D1 + p.D2 * std::exp(p.D3 * triaxiality)) * rate * (1.0 + p.D5 * t_star);
+}
+
+JohnsonCookFailure::JohnsonCookFailure(const config::JohnsonCookFailureParameters& p,
+                                       const config::StrengthParameters& strength)
+    : p_(p), thermal_(strength.type == config::StrengthType::johnson_cook),
+      room_temperature_(strength.johnson_cook.room_temperature),
+      melt_temperature_(strength.johnson_cook.melt_temperature) {}
+
+double JohnsonCookFailure::advance(core::ParticleStore& s, std::size_t i,
+                                   const DamageStep& step) const {
+  double& D = s.damage[i];
+  const double dep = s.plastic_strain_rate[i] * step.dt;
+  if (D >= 1.0 || !(dep > 0.0))
+    return std::numeric_limits<double>::infinity();
+  const double sigma_eq = SymmetricTensor::load(&s.stress_deviator[i * 6]).von_mises();
+  const double triaxiality = sigma_eq > 0.0 ? -s.p[i] / sigma_eq : 0.0;
+  const double t_star = thermal_ ? std::clamp((s.temperature[i] - room_temperature_) /
+                                                  (melt_temperature_ - room_temperature_),
+                                              0.0, 1.0)
+                                 : 0.0;
+  const double eps_f = johnson_cook_failure_strain(p_, triaxiality, s.strain_rate[i], t_star);
+  D = eps_f > 0.0 ? std::min(1.0, D + dep / eps_f) : 1.0;
+  return std::numeric_limits<double>::infinity();
+}
+
+} // namespace shard::material
