@@ -14,6 +14,17 @@ foreach(ranks 1 2 3)
                        ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
 endforeach()
 
+# The fragment finder: the definition on one rank, and the same tables for any rank count.
+add_executable(shard_mpi_fragment_tests mpi_test_main.cpp test_fragments.cpp test_fragments_mpi.cpp)
+target_link_libraries(shard_mpi_fragment_tests PRIVATE shard_lib GTest::gtest)
+foreach(ranks 1 2 3 4)
+  add_test(NAME mpi_fragments_np${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_fragment_tests> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(mpi_fragments_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
+endforeach()
+
 # A sample run for the Python checks of the format and of tools/plot_dump.py.
 add_executable(write_io_sample write_io_sample.cpp)
 target_link_libraries(write_io_sample PRIVATE shard_lib)

@@ -1,0 +1,54 @@
+#pragma once
+// Fragments: the connected groups of particles joined by intact bonds. Two particles are bonded
+// when both are intact (damage below a threshold) and closer than a link length proportional to
+// their mean smoothing length; a fragment is a connected component of this bond graph, the
+// friends-of-friends definition used for SPH fragment analysis (Benz & Asphaug 1995, Comput. Phys.
+// Commun. 87; Michel et al. 2001, Science 294). A fully damaged particle has no bonds and is a
+// fragment of its own; inactive particles belong to none.
+#include <mpi.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shard::analysis {
+
+struct FragmentOptions {
+  double link_factor = 1.0;      // bond length over the pair's mean smoothing length
+  double damage_threshold = 1.0; // particles with damage >= this have no bonds
+};
+
+// The particles of this rank (real ones only), dim components of x and v interleaved.
+struct FragmentInput {
+  int dim = 3;
+  std::vector<std::int64_t> id; // global ids, unique over all ranks
+  std::vector<std::int32_t> material;
+  std::vector<double> x, v, m, h, damage, active;
+};
+
+struct Fragment {
+  std::int64_t id = 0;       // 0, 1, ... ordered by the smallest global particle id of the fragment
+  std::int32_t material = 0; // the material holding most of its mass (lowest index on ties)
+  double mass = 0.0;
+  std::array<double, 3> centre_of_mass{0, 0, 0};
+  std::array<double, 3> velocity{0, 0, 0}; // of the centre of mass (momentum / mass)
+  std::int64_t particles = 0;
+  std::int64_t smallest_id = 0; // smallest global particle id in it
+};
+
+// Collective over comm. Returns the full table (same on every rank), ordered by fragment id,
+// and fills `fragment_of` (if not null) with the fragment id of each local particle (-1 for
+// inactive). A massless fragment has zero centre and velocity. Inconsistent input on any rank
+// (dim outside 1..3, field sizes that do not match id) makes every rank throw
+// std::invalid_argument.
+std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOptions& options,
+                                     MPI_Comm comm,
+                                     std::vector<std::int64_t>* fragment_of = nullptr);
+
+// CSV: header line "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles" then one
+// row per fragment, %.17g numbers. Throws std::runtime_error naming the path on failure. Call on
+// one rank.
+void write_fragments_csv(const std::string& path, const std::vector<Fragment>& fragments);
+
+} // namespace shard::analysis

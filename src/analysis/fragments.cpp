@@ -1,0 +1,605 @@
+#include "shard/analysis/fragments.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cinttypes>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+namespace shard::analysis {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+int checked_int(std::size_t n) {
+  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw std::length_error("find_fragments: message too large for one MPI call");
+  }
+  return static_cast<int>(n);
+}
+
+template <class T> MPI_Datatype mpi_type() {
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>);
+  if constexpr (std::is_same_v<T, double>) {
+    return MPI_DOUBLE;
+  } else {
+    return MPI_INT64_T;
+  }
+}
+
+bool consistent(const FragmentInput& in) {
+  if (in.dim < 1 || in.dim > 3) {
+    return false;
+  }
+  const std::size_t n = in.id.size();
+  const std::size_t vector_size = n * static_cast<std::size_t>(in.dim);
+  return in.material.size() == n && in.x.size() == vector_size && in.v.size() == vector_size &&
+         in.m.size() == n && in.h.size() == n && in.damage.size() == n && in.active.size() == n;
+}
+
+// Every rank throws if the input of any rank is malformed or the ranks disagree on dim.
+void check_input(const FragmentInput& in, MPI_Comm comm) {
+  const int bad = consistent(in) ? 0 : 1;
+  const int mine[3] = {bad, in.dim, -in.dim};
+  int all[3] = {0, 0, 0};
+  MPI_Allreduce(mine, all, 3, MPI_INT, MPI_MAX, comm);
+  if (all[0] != 0 || all[1] != -all[2]) {
+    throw std::invalid_argument(bad != 0 ? "find_fragments: dim must be 1, 2 or 3 and every field "
+                                           "must match id in size"
+                                         : "find_fragments: inconsistent input on another rank");
+  }
+}
+
+// The intact particles, the only ones that can be bonded: this rank's own first, then the copies
+// received from other ranks. Each point has dim coordinates followed by its smoothing length.
+struct Points {
+  std::size_t dim = 3;
+  std::vector<std::int64_t> id;
+  std::vector<double> xh;
+
+  std::size_t size() const { return id.size(); }
+  const double* x(std::size_t i) const { return &xh[i * (dim + 1)]; }
+  double h(std::size_t i) const { return xh[i * (dim + 1) + dim]; }
+};
+
+struct Box {
+  std::array<double, 3> lo{infinity, infinity, infinity};
+  std::array<double, 3> hi{-infinity, -infinity, -infinity};
+  bool empty() const { return lo[0] > hi[0]; }
+};
+
+Box bounding_box(const Points& p) {
+  Box box;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t d = 0; d < p.dim; ++d) {
+      box.lo[d] = std::min(box.lo[d], p.x(i)[d]);
+      box.hi[d] = std::max(box.hi[d], p.x(i)[d]);
+    }
+  }
+  return box;
+}
+
+double distance2(const Box& box, const double* x, std::size_t dim) {
+  double d2 = 0.0;
+  for (std::size_t d = 0; d < dim; ++d) {
+    const double gap = std::max({box.lo[d] - x[d], 0.0, x[d] - box.hi[d]});
+    d2 += gap * gap;
+  }
+  return d2;
+}
+
+// Which of this rank's points are copied to which rank, and the point counts both ways.
+struct Halo {
+  std::vector<std::size_t> send; // local point indices, grouped by destination rank
+  std::vector<int> send_counts, send_displs, recv_counts, recv_displs;
+};
+
+// A point is copied to every other rank whose box (of its intact particles) lies within `reach`,
+// the longest possible bond, so each bonded pair of points is seen on both owners' ranks.
+Halo plan_halo(MPI_Comm comm, const Points& local, double reach) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const auto P = static_cast<std::size_t>(size);
+  const Box mine = bounding_box(local);
+  std::vector<double> corners(6 * P);
+  std::array<double, 6> packed{};
+  std::copy(mine.lo.begin(), mine.lo.end(), packed.begin());
+  std::copy(mine.hi.begin(), mine.hi.end(), packed.begin() + 3);
+  MPI_Allgather(packed.data(), 6, MPI_DOUBLE, corners.data(), 6, MPI_DOUBLE, comm);
+
+  Halo halo;
+  halo.send_counts.assign(P, 0);
+  halo.send_displs.assign(P, 0);
+  halo.recv_counts.assign(P, 0);
+  halo.recv_displs.assign(P, 0);
+  for (std::size_t r = 0; r < P; ++r) {
+    Box box;
+    std::copy_n(&corners[6 * r], 3, box.lo.begin());
+    std::copy_n(&corners[6 * r + 3], 3, box.hi.begin());
+    halo.send_displs[r] = checked_int(halo.send.size());
+    if (static_cast<int>(r) != rank && !box.empty()) {
+      for (std::size_t i = 0; i < local.size(); ++i) {
+        if (distance2(box, local.x(i), local.dim) <= reach * reach) {
+          halo.send.push_back(i);
+        }
+      }
+    }
+    halo.send_counts[r] = checked_int(halo.send.size()) - halo.send_displs[r];
+  }
+  MPI_Alltoall(halo.send_counts.data(), 1, MPI_INT, halo.recv_counts.data(), 1, MPI_INT, comm);
+  for (std::size_t r = 1; r < P; ++r) {
+    halo.recv_displs[r] = halo.recv_displs[r - 1] + halo.recv_counts[r - 1];
+  }
+  return halo;
+}
+
+// Sends `components` values per point of the halo's send list (values indexed by local point)
+// and returns the values received, in rank order.
+template <class T>
+std::vector<T> exchange(MPI_Comm comm, const Halo& halo, const std::vector<T>& values,
+                        std::size_t components) {
+  std::vector<T> out;
+  out.reserve(halo.send.size() * components);
+  for (const std::size_t i : halo.send) {
+    const auto first = values.begin() + static_cast<std::ptrdiff_t>(i * components);
+    out.insert(out.end(), first, first + static_cast<std::ptrdiff_t>(components));
+  }
+  const int c = checked_int(components);
+  auto scaled = [c](std::vector<int> counts) {
+    for (int& n : counts) {
+      n *= c;
+    }
+    return counts;
+  };
+  const std::vector<int> sc = scaled(halo.send_counts), sd = scaled(halo.send_displs);
+  const std::vector<int> rc = scaled(halo.recv_counts), rd = scaled(halo.recv_displs);
+  const std::size_t received =
+      halo.recv_counts.empty()
+          ? 0
+          : static_cast<std::size_t>(halo.recv_displs.back() + halo.recv_counts.back());
+  std::vector<T> in(received * components);
+  MPI_Alltoallv(out.data(), sc.data(), sd.data(), mpi_type<T>(), in.data(), rc.data(), rd.data(),
+                mpi_type<T>(), comm);
+  return in;
+}
+
+class DisjointSets {
+public:
+  explicit DisjointSets(std::size_t n) : parent_(n), size_(n, 1) {
+    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  }
+
+  std::size_t find(std::size_t a) {
+    while (parent_[a] != a) {
+      parent_[a] = parent_[parent_[a]];
+      a = parent_[a];
+    }
+    return a;
+  }
+
+  void unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) {
+      return;
+    }
+    if (size_[a] < size_[b]) {
+      std::swap(a, b);
+    }
+    parent_[b] = a;
+    size_[a] += size_[b];
+  }
+
+private:
+  std::vector<std::size_t> parent_, size_;
+};
+
+// Symmetric in a and b to the last bit, so every rank holding both decides the same.
+bool bonded(const Points& p, std::size_t a, std::size_t b, double link_factor) {
+  const double length = link_factor * 0.5 * (p.h(a) + p.h(b));
+  double d2 = 0.0;
+  for (std::size_t d = 0; d < p.dim; ++d) {
+    const double gap = p.x(a)[d] - p.x(b)[d];
+    d2 += gap * gap;
+  }
+  return length > 0.0 && d2 < length * length;
+}
+
+using Cell = std::array<std::int64_t, 3>;
+
+// Joins the bonded pairs of points, found on a uniform grid of cells no smaller than the longest
+// bond: bonded points lie in the same or adjacent cells.
+void link_bonded(const Points& p, double link_factor, double reach, DisjointSets& sets) {
+  const std::size_t n = p.size();
+  if (n < 2 || !(reach > 0.0)) {
+    return;
+  }
+  const Box box = bounding_box(p);
+  double extent = 0.0;
+  for (std::size_t d = 0; d < p.dim; ++d) {
+    extent = std::max(extent, box.hi[d] - box.lo[d]);
+  }
+  // Cells of at least 2^-40 of the extent keep the integer cell coordinates small.
+  const double cell = std::max(reach, std::ldexp(extent, -40));
+  std::vector<Cell> cell_of(n, Cell{0, 0, 0});
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t d = 0; d < p.dim; ++d) {
+      cell_of[i][d] = static_cast<std::int64_t>(std::floor((p.x(i)[d] - box.lo[d]) / cell));
+    }
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cell_of[a] < cell_of[b]; });
+  std::vector<Cell> cells;        // the occupied cells, sorted
+  std::vector<std::size_t> start; // cells[c] holds order[start[c]] ... order[start[c + 1] - 1]
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0 || cell_of[order[k]] != cells.back()) {
+      cells.push_back(cell_of[order[k]]);
+      start.push_back(k);
+    }
+  }
+  start.push_back(n);
+
+  // The neighbour offsets after (0, 0, 0) in lexicographic order: each pair of adjacent cells is
+  // visited once.
+  std::vector<Cell> half_stencil;
+  const std::int64_t span[3] = {1, p.dim > 1 ? 1 : 0, p.dim > 2 ? 1 : 0};
+  for (std::int64_t i = -span[0]; i <= span[0]; ++i) {
+    for (std::int64_t j = -span[1]; j <= span[1]; ++j) {
+      for (std::int64_t k = -span[2]; k <= span[2]; ++k) {
+        if (Cell{0, 0, 0} < Cell{i, j, k}) {
+          half_stencil.push_back({i, j, k});
+        }
+      }
+    }
+  }
+
+  auto link = [&](std::size_t a, std::size_t b) {
+    if (bonded(p, order[a], order[b], link_factor)) {
+      sets.unite(order[a], order[b]);
+    }
+  };
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
+      for (std::size_t b = a + 1; b < start[c + 1]; ++b) {
+        link(a, b);
+      }
+    }
+    for (const Cell& offset : half_stencil) {
+      const Cell next{cells[c][0] + offset[0], cells[c][1] + offset[1], cells[c][2] + offset[2]};
+      const auto found = std::lower_bound(cells.begin(), cells.end(), next);
+      if (found == cells.end() || *found != next) {
+        continue;
+      }
+      const auto e = static_cast<std::size_t>(found - cells.begin());
+      for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
+        for (std::size_t b = start[e]; b < start[e + 1]; ++b) {
+          link(a, b);
+        }
+      }
+    }
+  }
+}
+
+// Labels every point with the smallest global id of its fragment. Each rank's components take the
+// smallest label of their members, the owners then refresh the labels of their copies on other
+// ranks, and this repeats until no copy's label falls anywhere. Labels are member ids and only
+// fall, so the loop ends; at the end the two ends of every bond agree on both ranks.
+std::vector<std::int64_t> global_labels(MPI_Comm comm, const Points& p, std::size_t n_local,
+                                        const Halo& halo, DisjointSets& sets) {
+  std::vector<std::size_t> root(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    root[i] = sets.find(i);
+  }
+  std::vector<std::int64_t> label = p.id;
+  std::vector<std::int64_t> smallest(p.size());
+  for (;;) {
+    std::fill(smallest.begin(), smallest.end(), std::numeric_limits<std::int64_t>::max());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      smallest[root[i]] = std::min(smallest[root[i]], label[i]);
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      label[i] = smallest[root[i]];
+    }
+    const std::vector<std::int64_t> fresh = exchange(comm, halo, label, 1);
+    int fell = 0;
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      if (fresh[k] < label[n_local + k]) {
+        label[n_local + k] = fresh[k];
+        fell = 1;
+      }
+    }
+    int any_fell = 0;
+    MPI_Allreduce(&fell, &any_fell, 1, MPI_INT, MPI_LOR, comm);
+    if (any_fell == 0) {
+      return label;
+    }
+  }
+}
+
+// The sums of one fragment over some of its particles; every vector is padded to 3 components.
+struct Sums {
+  std::int64_t label = 0; // the smallest global particle id of the fragment
+  std::int64_t count = 0;
+  double mass = 0.0;
+  std::array<double, 3> mx{0, 0, 0}, mv{0, 0, 0};
+  std::vector<std::pair<std::int32_t, double>> material_mass; // sorted by material
+};
+
+// Partial sums of this rank's active particles, by label, each summed in (material, id) order.
+std::vector<Sums> local_sums(const FragmentInput& in, const std::vector<std::int64_t>& label) {
+  const auto D = static_cast<std::size_t>(in.dim);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < in.id.size(); ++i) {
+    if (in.active[i] != 0.0) {
+      order.push_back(i);
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(label[a], in.material[a], in.id[a]) <
+           std::tie(label[b], in.material[b], in.id[b]);
+  });
+  std::vector<Sums> sums;
+  for (const std::size_t i : order) {
+    if (sums.empty() || sums.back().label != label[i]) {
+      sums.push_back(Sums{});
+      sums.back().label = label[i];
+    }
+    Sums& s = sums.back();
+    const double m = in.m[i];
+    s.count += 1;
+    s.mass += m;
+    for (std::size_t d = 0; d < D; ++d) {
+      s.mx[d] += m * in.x[i * D + d];
+      s.mv[d] += m * in.v[i * D + d];
+    }
+    if (s.material_mass.empty() || s.material_mass.back().first != in.material[i]) {
+      s.material_mass.emplace_back(in.material[i], 0.0);
+    }
+    s.material_mass.back().second += m;
+  }
+  return sums;
+}
+
+// Sums travel as int64 (label, count, material count, materials) and doubles (mass, mx, mv,
+// material masses).
+void pack(const std::vector<Sums>& sums, std::vector<std::int64_t>& ints,
+          std::vector<double>& reals) {
+  for (const Sums& s : sums) {
+    ints.insert(ints.end(), {s.label, s.count, static_cast<std::int64_t>(s.material_mass.size())});
+    reals.push_back(s.mass);
+    reals.insert(reals.end(), s.mx.begin(), s.mx.end());
+    reals.insert(reals.end(), s.mv.begin(), s.mv.end());
+    for (const auto& [material, mass] : s.material_mass) {
+      ints.push_back(material);
+      reals.push_back(mass);
+    }
+  }
+}
+
+std::vector<Sums> unpack(const std::vector<std::int64_t>& ints, const std::vector<double>& reals) {
+  std::vector<Sums> sums;
+  std::size_t i = 0, r = 0;
+  while (i < ints.size()) {
+    Sums s;
+    s.label = ints[i];
+    s.count = ints[i + 1];
+    const auto materials = static_cast<std::size_t>(ints[i + 2]);
+    i += 3;
+    s.mass = reals[r];
+    std::copy_n(&reals[r + 1], 3, s.mx.begin());
+    std::copy_n(&reals[r + 4], 3, s.mv.begin());
+    r += 7;
+    for (std::size_t k = 0; k < materials; ++k) {
+      s.material_mass.emplace_back(static_cast<std::int32_t>(ints[i++]), reals[r++]);
+    }
+    sums.push_back(std::move(s));
+  }
+  return sums;
+}
+
+// Every rank's values, concatenated in rank order, on rank 0 (empty elsewhere).
+template <class T> std::vector<T> gather_to_root(MPI_Comm comm, const std::vector<T>& mine) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const int count = checked_int(mine.size());
+  std::vector<int> counts(rank == 0 ? static_cast<std::size_t>(size) : 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  std::vector<int> displs(counts.size(), 0);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    displs[r] = checked_int(total);
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  std::vector<T> all(total);
+  MPI_Gatherv(mine.data(), count, mpi_type<T>(), all.data(), counts.data(), displs.data(),
+              mpi_type<T>(), 0, comm);
+  return all;
+}
+
+template <class T> void broadcast_from_root(MPI_Comm comm, std::vector<T>& values) {
+  std::int64_t count = static_cast<std::int64_t>(values.size());
+  MPI_Bcast(&count, 1, MPI_INT64_T, 0, comm);
+  values.resize(static_cast<std::size_t>(count));
+  MPI_Bcast(values.data(), checked_int(values.size()), mpi_type<T>(), 0, comm);
+}
+
+// Merges the partial sums of all ranks (listed in rank order) into one per label, sorted by
+// label, adding the contributions to a label in rank order.
+std::vector<Sums> merge(std::vector<Sums> parts) {
+  std::stable_sort(parts.begin(), parts.end(),
+                   [](const Sums& a, const Sums& b) { return a.label < b.label; });
+  std::vector<Sums> merged;
+  for (Sums& part : parts) {
+    if (merged.empty() || merged.back().label != part.label) {
+      merged.push_back(std::move(part));
+      continue;
+    }
+    Sums& s = merged.back();
+    s.count += part.count;
+    s.mass += part.mass;
+    for (std::size_t d = 0; d < 3; ++d) {
+      s.mx[d] += part.mx[d];
+      s.mv[d] += part.mv[d];
+    }
+    s.material_mass.insert(s.material_mass.end(), part.material_mass.begin(),
+                           part.material_mass.end());
+  }
+  for (Sums& s : merged) {
+    std::stable_sort(s.material_mass.begin(), s.material_mass.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::pair<std::int32_t, double>> combined;
+    for (const auto& entry : s.material_mass) {
+      if (!combined.empty() && combined.back().first == entry.first) {
+        combined.back().second += entry.second;
+      } else {
+        combined.push_back(entry);
+      }
+    }
+    s.material_mass = std::move(combined);
+  }
+  return merged;
+}
+
+Fragment fragment_from(const Sums& s, std::int64_t id) {
+  Fragment f;
+  f.id = id;
+  f.mass = s.mass;
+  f.particles = s.count;
+  f.smallest_id = s.label;
+  double most = -infinity;
+  for (const auto& [material, mass] : s.material_mass) {
+    if (mass > most) {
+      most = mass;
+      f.material = material;
+    }
+  }
+  if (s.mass != 0.0) {
+    for (std::size_t d = 0; d < 3; ++d) {
+      f.centre_of_mass[d] = s.mx[d] / s.mass;
+      f.velocity[d] = s.mv[d] / s.mass;
+    }
+  }
+  return f;
+}
+
+} // namespace
+
+std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOptions& options,
+                                     MPI_Comm comm, std::vector<std::int64_t>* fragment_of) {
+  check_input(in, comm);
+  const std::size_t n = in.id.size();
+  const auto D = static_cast<std::size_t>(in.dim);
+
+  // This rank's intact points and the longest bond anywhere.
+  Points points;
+  points.dim = D;
+  std::vector<std::size_t> particle_of_point;
+  double reach = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in.active[i] != 0.0 && in.damage[i] < options.damage_threshold) {
+      particle_of_point.push_back(i);
+      points.id.push_back(in.id[i]);
+      points.xh.insert(points.xh.end(), in.x.begin() + static_cast<std::ptrdiff_t>(i * D),
+                       in.x.begin() + static_cast<std::ptrdiff_t>((i + 1) * D));
+      points.xh.push_back(in.h[i]);
+      reach = std::max(reach, options.link_factor * in.h[i]);
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &reach, 1, MPI_DOUBLE, MPI_MAX, comm);
+
+  // Copies of the other ranks' points within reach of this rank's.
+  const std::size_t n_local = points.size();
+  const Halo halo = plan_halo(comm, points, reach);
+  const std::vector<std::int64_t> copy_ids = exchange(comm, halo, points.id, 1);
+  const std::vector<double> copy_xh = exchange(comm, halo, points.xh, D + 1);
+  points.id.insert(points.id.end(), copy_ids.begin(), copy_ids.end());
+  points.xh.insert(points.xh.end(), copy_xh.begin(), copy_xh.end());
+
+  DisjointSets sets(points.size());
+  link_bonded(points, options.link_factor, reach, sets);
+  const std::vector<std::int64_t> point_label = global_labels(comm, points, n_local, halo, sets);
+
+  // A damaged particle is a fragment of its own, labelled by its id.
+  std::vector<std::int64_t> label(in.id);
+  for (std::size_t k = 0; k < n_local; ++k) {
+    label[particle_of_point[k]] = point_label[k];
+  }
+
+  std::vector<std::int64_t> ints;
+  std::vector<double> reals;
+  pack(local_sums(in, label), ints, reals);
+  ints = gather_to_root(comm, ints);
+  reals = gather_to_root(comm, reals);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) {
+    std::vector<std::int64_t> merged_ints;
+    std::vector<double> merged_reals;
+    pack(merge(unpack(ints, reals)), merged_ints, merged_reals);
+    ints = std::move(merged_ints);
+    reals = std::move(merged_reals);
+  }
+  broadcast_from_root(comm, ints);
+  broadcast_from_root(comm, reals);
+
+  const std::vector<Sums> table = unpack(ints, reals);
+  std::vector<Fragment> fragments;
+  fragments.reserve(table.size());
+  for (const Sums& s : table) {
+    fragments.push_back(fragment_from(s, static_cast<std::int64_t>(fragments.size())));
+  }
+  if (fragment_of != nullptr) {
+    fragment_of->assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (in.active[i] != 0.0) {
+        const auto found =
+            std::lower_bound(fragments.begin(), fragments.end(), label[i],
+                             [](const Fragment& f, std::int64_t l) { return f.smallest_id < l; });
+        (*fragment_of)[i] = found->id;
+      }
+    }
+  }
+  return fragments;
+}
+
+void write_fragments_csv(const std::string& path, const std::vector<Fragment>& fragments) {
+  auto failure = [&path](int error) {
+    return std::runtime_error("cannot write fragment table " + path + ": " +
+                              (error != 0 ? std::strerror(error) : "write failed"));
+  };
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) {
+    throw failure(errno);
+  }
+  bool ok = std::fputs("fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles\n",
+                       file) >= 0;
+  for (std::size_t k = 0; ok && k < fragments.size(); ++k) {
+    const Fragment& f = fragments[k];
+    ok =
+        std::fprintf(
+            file, "%" PRId64 ",%" PRId32 ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%" PRId64 "\n",
+            f.id, f.material, f.mass, f.centre_of_mass[0], f.centre_of_mass[1], f.centre_of_mass[2],
+            f.velocity[0], f.velocity[1], f.velocity[2], f.particles) > 0;
+  }
+  const int error = ok ? 0 : errno;
+  if (std::fclose(file) != 0 && ok) {
+    throw failure(errno);
+  }
+  if (!ok) {
+    throw failure(error);
+  }
+}
+
+} // namespace shard::analysis
