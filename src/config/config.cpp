@@ -50,6 +50,10 @@ int max_flaws(const Config& cfg) {
   return n;
 }
 
+bool reports_fragments(const Config& cfg) {
+  return cfg.fragments.enabled || damage_models(cfg);
+}
+
 bool cagnoux_glenn(const Config& cfg) {
   for (const auto& m : cfg.materials)
     if (m.damage.type == DamageType::cagnoux_glenn)

@@ -53,9 +53,9 @@ std::string format_what(const std::string& path, SourcePosition where, const std
 // ---------------------------------------------------------------------------------------------
 // Top level
 
-constexpr std::array<std::string_view, 11> top_level_keys{
-    "run",     "sph",      "time", "output",         "parallel", "checkpoint",
-    "contact", "material", "body", "energy_deposit", "boundary"};
+constexpr std::array<std::string_view, 12> top_level_keys{
+    "run",     "sph",       "time",     "output", "parallel",       "checkpoint",
+    "contact", "fragments", "material", "body",   "energy_deposit", "boundary"};
 
 bool is_array_section(std::string_view name) {
   return name == "material" || name == "body" || name == "energy_deposit" || name == "boundary";
@@ -255,6 +255,18 @@ void read_contact(const TableReader& t, ContactSection& c) {
   c.friction = t.number_or("friction", c.friction, at_least(0.0));
 }
 
+// ---------------------------------------------------------------------------------------------
+// [fragments]
+
+void read_fragments(const TableReader& t, FragmentSection& f) {
+  t.allow_only({"link_factor", "damage_threshold", "at_dumps"});
+  f.enabled = true;
+  f.link_factor = t.number_or("link_factor", f.link_factor, greater_than(0.0));
+  f.damage_threshold =
+      t.number_or("damage_threshold", f.damage_threshold, interval(0.0, open_end, 1.0, closed_end));
+  f.at_dumps = t.boolean("at_dumps").value_or(f.at_dumps);
+}
+
 void read_parallel(const TableReader& t, ParallelSection& par) {
   t.allow_only({"rebalance_threshold"});
   par.rebalance_threshold = t.number_or("rebalance_threshold", par.rebalance_threshold,
@@ -290,7 +302,7 @@ void read_time(const TableReader& t, const RunSection& run, TimeSection& time) {
 // ---------------------------------------------------------------------------------------------
 // [output]
 
-constexpr std::array<std::string_view, 22> output_field_names{"x",
+constexpr std::array<std::string_view, 27> output_field_names{"x",
                                                               "v",
                                                               "rho",
                                                               "p",
@@ -311,7 +323,12 @@ constexpr std::array<std::string_view, 22> output_field_names{"x",
                                                               "temperature",
                                                               "damage",
                                                               "artificial_stress",
-                                                              "gradient_correction"};
+                                                              "gradient_correction",
+                                                              "flaw_strain",
+                                                              "flaw_count",
+                                                              "active_flaws",
+                                                              "fracture_threshold",
+                                                              "fragment_size"};
 
 std::string default_basename(const std::string& deck_path) {
   std::string stem = std::filesystem::path(deck_path).stem().string();
@@ -838,7 +855,7 @@ std::vector<Body> read_bodies(const std::vector<TableReader>& tables,
   std::vector<Body> bodies;
   for (const auto& t : tables) {
     t.allow_only({"material", "shape", "spacing", "lattice", "velocity", "radial_velocity",
-                  "internal_energy", "density", "jitter"});
+                  "expansion", "internal_energy", "density", "jitter"});
     Body b;
     b.where = t.where();
     b.material = t.required_string("material");
@@ -879,6 +896,17 @@ std::vector<Body> read_bodies(const std::vector<TableReader>& tables,
       radial.center = rv->required_position("center");
       radial.speed = rv->required_number("speed");
       b.radial_velocity = radial;
+    }
+    if (const auto ex = t.subtable("expansion")) {
+      if (t.has("radial_velocity")) {
+        t.fail(*t.find("expansion"),
+               "keys 'expansion' and 'radial_velocity' in [[body]] are mutually exclusive");
+      }
+      ex->allow_only({"center", "rate"});
+      Expansion expansion;
+      expansion.center = ex->required_position("center");
+      expansion.rate = ex->required_number("rate");
+      b.expansion = expansion;
     }
     b.internal_energy = t.number_or("internal_energy", b.internal_energy, at_least(0.0));
     b.density = t.number("density", greater_than(0.0));
@@ -1143,6 +1171,9 @@ Config parse_deck(std::string_view text, const std::string& path_for_messages) {
   }
   if (const auto par = section(deck, root, "parallel", false)) {
     read_parallel(*par, config.parallel);
+  }
+  if (const auto fragments = section(deck, root, "fragments", false)) {
+    read_fragments(*fragments, config.fragments);
   }
   if (const auto output = section(deck, root, "output", false)) {
     read_output(*output, path_for_messages, config.output);

@@ -79,6 +79,8 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
                            (s.x[i * D + d] - body.radial_velocity->center[d]) / r
                      : 0.0;
       }
+      if (body.expansion)
+        vd += body.expansion->rate * (s.x[i * D + d] - body.expansion->center[d]);
       s.v[i * D + d] = vd;
       s.a[i * D + d] = 0.0;
     }

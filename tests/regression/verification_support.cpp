@@ -8,6 +8,9 @@
 #include <stdexcept>
 
 #include "shard/config/deck.hpp"
+#include "shard/integrate/propagator.hpp"
+#include "shard/parallel/domain.hpp"
+#include "shard/setup/problem_setup.hpp"
 
 namespace shard::verification {
 
@@ -50,6 +53,30 @@ Run run(const config::Config& cfg) {
     out.plastic_strain.push_back(s.solid() ? s.plastic_strain[i] : 0.0);
   }
   return out;
+}
+
+void run_observed(const config::Config& cfg,
+                  const std::function<void(const core::ParticleStore&, double)>& observe) {
+  core::ParticleStore s(config::dimension(cfg.run.geometry));
+  setup::register_fields(cfg, s);
+  setup::build_particles(cfg, s);
+  parallel::Domain domain(MPI_COMM_WORLD);
+  domain.distribute_initial(s);
+  const auto propagator = integrate::make_propagator(cfg, s, domain);
+  double dt = propagator->initialise();
+  if (cfg.time.dt_initial > 0.0)
+    dt = std::min(dt, cfg.time.dt_initial);
+  double t = 0.0;
+  observe(s, t);
+  const double end = cfg.run.end_time;
+  for (std::int64_t step = 0;
+       t < end * (1.0 - 1e-12) && (cfg.run.max_steps < 0 || step < cfg.run.max_steps); ++step) {
+    dt = std::min(dt, end - t);
+    const double next = propagator->step(dt);
+    t += dt;
+    observe(s, t);
+    dt = next;
+  }
 }
 
 double front_position(const Run& run, const std::vector<double>& value, double level) {

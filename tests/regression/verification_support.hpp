@@ -2,11 +2,13 @@
 // Shared helpers of the verification tests: run a deck of inputs/verification, and reduce the
 // particle state to radial profiles.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "shard/app/simulation.hpp"
 #include "shard/config/config.hpp"
+#include "shard/core/particle_store.hpp"
 
 namespace shard::verification {
 
@@ -39,6 +41,12 @@ struct Run {
 
 // Run a configuration on MPI_COMM_WORLD without writing output.
 Run run(const config::Config& cfg);
+
+// Run a configuration on MPI_COMM_WORLD step by step, without output: `observe(store, t)` sees
+// this rank's particles after the setup and after every step (as the run loop does, the last
+// step lands on end_time).
+void run_observed(const config::Config& cfg,
+                  const std::function<void(const core::ParticleStore&, double)>& observe);
 
 // Mean of `value` over the particles whose r lies in [lo, hi).
 double mean_in(const Run& run, const std::vector<double>& value, double lo, double hi);

@@ -205,6 +205,12 @@ struct RadialVelocity {
   double speed = 0.0; // m/s, velocity = speed * (x - center)/|x - center|; negative inwards
 };
 
+// A homologous velocity field added to the body's velocity: v += rate (x - center).
+struct Expansion {
+  Vec3 center{0, 0, 0};
+  double rate = 0.0; // 1/s, negative for compression
+};
+
 struct Shape {
   ShapeType type = ShapeType::box;
   // segment, rectangle, box: min/max corners.
@@ -230,6 +236,7 @@ struct Body {
   Lattice lattice = Lattice::cubic;
   Vec3 velocity{0, 0, 0};
   std::optional<RadialVelocity> radial_velocity;
+  std::optional<Expansion> expansion;
   double internal_energy = 0.0;  // J/kg
   std::optional<double> density; // kg/m^3, overrides the material density for this body
   double jitter = 0.0;           // fraction of spacing, 0 <= jitter < 0.5
@@ -280,6 +287,15 @@ struct CheckpointSection {
   std::string dir;              // default: <output dir>/checkpoints
 };
 
+// Fragments (deck section [fragments]): the connected groups of particles joined by intact bonds,
+// found at the end of every run that has damage or this section, and optionally at every dump.
+struct FragmentSection {
+  bool enabled = false;          // the section is present
+  double link_factor = 1.0;      // bond length over the pair's mean smoothing length, > 0
+  double damage_threshold = 1.0; // particles with D >= this have no bonds, in (0, 1]
+  bool at_dumps = false;         // also a table at every dump
+};
+
 struct Config {
   std::string deck_path;
   std::string deck_text; // stored verbatim in every output file
@@ -290,6 +306,7 @@ struct Config {
   ParallelSection parallel;
   ContactSection contact;
   CheckpointSection checkpoint;
+  FragmentSection fragments;
   std::vector<Material> materials;
   std::vector<Body> bodies;
   std::vector<EnergyDeposit> deposits;
@@ -304,5 +321,7 @@ bool solid_mechanics(const Config& cfg);
 bool damage_models(const Config& cfg);
 int max_flaws(const Config& cfg);
 bool cagnoux_glenn(const Config& cfg);
+// Whether the run reports fragments: a [fragments] section or a damage model.
+bool reports_fragments(const Config& cfg);
 
 } // namespace shard::config
