@@ -113,3 +113,92 @@ TEST(Spall1D, SpallPlaneFormsWhereTheReleaseWavesCross) {
   EXPECT_GT(onset_t, 8e-3 / c_L); // no damage before the releases meet
   EXPECT_LE(damaged_tension, 0.0);
 }
+
+namespace {
+
+// The values of `field` (one per particle) of the column of particles k (0: on the axis) of the
+// r-z lattice with spacing dx, ordered by z, in the target (z > 0).
+std::vector<double> column(const core::ParticleStore& s, const std::vector<double>& field, int k,
+                           double dx) {
+  std::vector<std::pair<double, double>> zf;
+  for (std::size_t i = 0; i < s.n_real(); ++i)
+    if (std::abs(s.x[2 * i] - (k + 0.5) * dx) < 0.3 * dx && s.x[2 * i + 1] > 0.0)
+      zf.emplace_back(s.x[2 * i + 1], field[i]);
+  std::sort(zf.begin(), zf.end());
+  std::vector<double> out;
+  for (const auto& [z, f] : zf)
+    out.push_back(f);
+  return out;
+}
+
+// max_z |f_axis - f_rows| / max_z |f_rows|, f_rows the mean of the columns 1 to 3.
+double axis_error(const core::ParticleStore& s, const std::vector<double>& field, double dx) {
+  const auto axis = column(s, field, 0, dx);
+  std::vector<double> rows(axis.size(), 0.0);
+  for (int k = 1; k <= 3; ++k) {
+    const auto c = column(s, field, k, dx);
+    EXPECT_EQ(c.size(), axis.size());
+    for (std::size_t n = 0; n < std::min(c.size(), rows.size()); ++n)
+      rows[n] += c[n] / 3.0;
+  }
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t n = 0; n < axis.size(); ++n) {
+    diff = std::max(diff, std::abs(axis[n] - rows[n]));
+    scale = std::max(scale, std::abs(rows[n]));
+  }
+  return diff / scale;
+}
+
+} // namespace
+
+TEST(SpallRZ, AxisCarriesTheSameSolutionAsTheRowsOffIt) {
+  // The axis-quality check of the spall problem in r-z (uniaxial strain by a wall at r = 2 mm):
+  // pressure and axial velocity on the axis against the mean of the rows 1 to 3 off it while the
+  // waves cross (0.6, 1.0, 1.4 us), and at the end the damaged thickness (the integral of D
+  // along z) and its centre, within 5%; the spall plane at z = 4 mm within 2 h.
+  const auto cfg = verification::verification_deck("spall_rz");
+  const double dx = cfg.bodies[1].spacing, h = cfg.sph.h_over_dx * dx;
+  std::vector<double> checks{0.6e-6, 1.0e-6, 1.4e-6};
+  double worst_p = 0.0, worst_v = 0.0;
+  std::vector<double> thickness(4, 0.0), centre(4, 0.0);
+  verification::run_observed(cfg, [&](const core::ParticleStore& s, double t) {
+    if (!checks.empty() && t >= checks.front()) {
+      checks.erase(checks.begin());
+      std::vector<double> vz(s.n_real());
+      for (std::size_t i = 0; i < s.n_real(); ++i)
+        vz[i] = s.v[2 * i + 1];
+      worst_p = std::max(worst_p, axis_error(s, s.p, dx));
+      worst_v = std::max(worst_v, axis_error(s, vz, dx));
+    }
+    if (t >= cfg.run.end_time * (1.0 - 1e-12)) {
+      std::vector<double> z(s.n_real());
+      for (std::size_t i = 0; i < s.n_real(); ++i)
+        z[i] = s.x[2 * i + 1];
+      for (int k = 0; k < 4; ++k) {
+        const auto d = column(s, s.damage, k, dx);
+        const auto zk = column(s, z, k, dx);
+        double sum = 0.0, moment = 0.0;
+        for (std::size_t n = 0; n < d.size(); ++n) {
+          sum += d[n];
+          moment += d[n] * zk[n];
+        }
+        thickness[static_cast<std::size_t>(k)] = sum * dx;
+        centre[static_cast<std::size_t>(k)] = sum > 0.0 ? moment / sum : 0.0;
+      }
+    }
+  });
+  const double rows_thickness = (thickness[1] + thickness[2] + thickness[3]) / 3.0;
+  const double rows_centre = (centre[1] + centre[2] + centre[3]) / 3.0;
+  std::printf("[measured] spall r-z: axis vs rows 1-3: pressure %.2f%%, axial velocity %.2f%% "
+              "(max over the profiles); damaged thickness %.4f vs %.4f mm (%+.2f%%), centre "
+              "%.4f vs %.4f mm\n",
+              100.0 * worst_p, 100.0 * worst_v, thickness[0] * 1e3, rows_thickness * 1e3,
+              100.0 * (thickness[0] / rows_thickness - 1.0), centre[0] * 1e3, rows_centre * 1e3);
+  EXPECT_TRUE(checks.empty());
+  EXPECT_LT(worst_p, 0.05);
+  EXPECT_LT(worst_v, 0.05);
+  ASSERT_GT(rows_thickness, 0.0) << "the target did not spall";
+  EXPECT_NEAR(thickness[0] / rows_thickness, 1.0, 0.05);
+  EXPECT_NEAR(centre[0], 4e-3, 2.0 * h);
+  EXPECT_NEAR(rows_centre, 4e-3, 2.0 * h);
+}

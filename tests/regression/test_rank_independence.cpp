@@ -31,13 +31,15 @@ eos = { type = "ideal-gas", gamma = 1.4 }
 
 struct Row {
   std::vector<double> x, v;
-  double u, rho, m;
+  double u, rho, m, damage;
+  std::vector<double> flaws; // activation strains, for stores with flaws
 };
 
 // Every rank's particles, gathered on all ranks, by id.
 std::map<std::int64_t, Row> gather_by_id(const core::ParticleStore& s, MPI_Comm comm) {
   const auto D = static_cast<std::size_t>(s.dim());
-  const std::size_t width = 2 * D + 4;
+  const auto F = static_cast<std::size_t>(s.max_flaws());
+  const std::size_t width = 2 * D + 5 + F;
   std::vector<double> mine;
   for (std::size_t i = 0; i < s.n_real(); ++i) {
     mine.push_back(static_cast<double>(s.id[i]));
@@ -45,7 +47,9 @@ std::map<std::int64_t, Row> gather_by_id(const core::ParticleStore& s, MPI_Comm 
       mine.push_back(s.x[i * D + d]);
     for (std::size_t d = 0; d < D; ++d)
       mine.push_back(s.v[i * D + d]);
-    mine.insert(mine.end(), {s.u[i], s.rho[i], s.m[i]});
+    mine.insert(mine.end(), {s.u[i], s.rho[i], s.m[i], s.solid() ? s.damage[i] : 0.0});
+    for (std::size_t k = 0; k < F; ++k)
+      mine.push_back(s.flaw_strain[i * F + k]);
   }
   int size = 1;
   MPI_Comm_size(comm, &size);
@@ -71,6 +75,9 @@ std::map<std::int64_t, Row> gather_by_id(const core::ParticleStore& s, MPI_Comm 
     r.u = all[k + 1 + 2 * D];
     r.rho = all[k + 2 + 2 * D];
     r.m = all[k + 3 + 2 * D];
+    r.damage = all[k + 4 + 2 * D];
+    r.flaws.assign(all.begin() + static_cast<long>(k + 5 + 2 * D),
+                   all.begin() + static_cast<long>(k + width));
     out[id] = r;
   }
   return out;
@@ -108,9 +115,13 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
       vscale = std::max(vscale, std::abs(c));
   }
   const double uscale = max_abs(b, &Row::u), rscale = max_abs(b, &Row::rho);
-  double ex = 0.0, ev = 0.0, eu = 0.0, er = 0.0;
+  const double damage_max = max_abs(b, &Row::damage);
+  double ex = 0.0, ev = 0.0, eu = 0.0, er = 0.0, ed = 0.0;
+  std::int64_t flaws_differ = 0;
   for (const auto& [id, r] : a) {
     const Row& s = b.at(id);
+    ed = std::max(ed, std::abs(r.damage - s.damage));
+    flaws_differ += r.flaws != s.flaws ? 1 : 0;
     for (std::size_t d = 0; d < r.x.size(); ++d) {
       ex = std::max(ex, std::abs(r.x[d] - s.x[d]) / xscale);
       ev = std::max(ev, std::abs(r.v[d] - s.v[d]) / vscale);
@@ -121,8 +132,12 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::printf("[measured] %s on %d ranks vs 1 after %lld steps: max relative difference x %.2e, "
-              "v %.2e, u %.2e, rho %.2e\n",
-              cfg.run.title.c_str(), size, static_cast<long long>(steps), ex, ev, eu, er);
+              "v %.2e, u %.2e, rho %.2e; damage %.2e (largest damage %.3f); particles with other "
+              "flaws %lld\n",
+              cfg.run.title.c_str(), size, static_cast<long long>(steps), ex, ev, eu, er, ed,
+              damage_max, static_cast<long long>(flaws_differ));
+  EXPECT_EQ(flaws_differ, 0);
+  EXPECT_LT(ed, tolerance);
   EXPECT_LT(ex, tolerance);
   EXPECT_LT(ev, tolerance);
   EXPECT_LT(eu, tolerance);
@@ -130,6 +145,31 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
 }
 
 } // namespace
+
+TEST(RankIndependence, SpallRZWithCagnouxGlennDamage) {
+  // Through the onset and growth of the damage and the separation of the spall layer.
+  compare_with_single_rank(verification::verification_deck("spall_rz"), 420, 1e-10);
+}
+
+TEST(RankIndependence, GradyKippFlawsAndDamage3D) {
+  // A 3D bar pulled apart (the Grady-Kipp bar in 3D, a 12 x 4 x 4 lattice): the SPHSF flaws
+  // are the same on every rank count, and so is the damage.
+  auto cfg = verification::verification_deck("grady_kipp_bar");
+  cfg.run.geometry = config::Geometry::three_d;
+  cfg.bodies[0].shape.type = config::ShapeType::box;
+  cfg.bodies[0].shape.min = {0.0, 0.0, 0.0};
+  cfg.bodies[0].shape.max = {6e-3, 2e-3, 2e-3};
+  cfg.bodies[0].spacing = 5e-4;
+  cfg.bodies[0].expansion->rate = 5e4;
+  cfg.bodies[0].expansion->center = {3e-3, 1e-3, 1e-3};
+  cfg.boundaries.clear();
+  cfg.run.title = "Grady-Kipp bar in 3D";
+  // The first flaw of a (0.5 mm)^3 particle near a strain of 1e-4, as in the 1D deck.
+  cfg.materials[0].damage.grady_kipp.weibull_k = 8e15;
+  cfg.materials[0].damage.grady_kipp.flaw_density = 1e18;
+  cfg.materials[0].damage.grady_kipp.max_flaws = 50;
+  compare_with_single_rank(cfg, 60, 1e-10);
+}
 
 TEST(RankIndependence, Sedov3D) {
   auto cfg = verification::verification_deck("sedov_3d");

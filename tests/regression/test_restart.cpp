@@ -108,21 +108,24 @@ std::string shared_temp_dir() {
   return name;
 }
 
-} // namespace
-
-TEST(Restart, BitForBitFromAMidRunCheckpoint) {
-  const std::string dir = shared_temp_dir();
-  ASSERT_FALSE(dir.empty());
+// Runs `cfg` (with checkpoints every `every` steps, written under `dir`) to the end, restarts
+// from the checkpoint of step `from` and checks that the restarted run ends bit for bit where the
+// first did; with several ranks, also that a one-rank restart agrees to round-off. `length` and
+// `speed` scale the differences of x and v.
+void check_restart(config::Config cfg, const std::string& dir, std::int64_t every,
+                   std::int64_t from, double length, double speed) {
   app::RunOptions opt;
   opt.progress = false;
-  const auto cfg = config::parse_deck(deck(dir + "/out"), "restart.toml");
+  cfg.output.dir = dir + "/out";
+  cfg.checkpoint.every_steps = every;
+  cfg.checkpoint.keep = 100;
   app::Simulation full(cfg, MPI_COMM_WORLD, opt);
   const auto summary = full.run();
   ASSERT_GE(summary.checkpoints, 3);
   const auto reference = gather(full.store());
 
-  // Restart from the second checkpoint (step 80) and run to the end again.
-  const std::string path = dir + "/out/checkpoints/" + app::checkpoint_name("restart", 80);
+  const std::string path =
+      dir + "/out/checkpoints/" + app::checkpoint_name(cfg.output.basename, from);
   app::Simulation again(app::read_checkpoint(path), MPI_COMM_WORLD, opt);
   const auto resumed = again.run();
   EXPECT_EQ(resumed.steps, summary.steps);
@@ -139,9 +142,10 @@ TEST(Restart, BitForBitFromAMidRunCheckpoint) {
       ASSERT_EQ(row.size(), other.size());
       differing += std::memcmp(row.data(), other.data(), row.size() * sizeof(double)) != 0;
     }
-    std::printf("[measured] restart on %d rank(s) from step 80 of %lld: %zu of %zu particles "
-                "differ in any bit of any field (%d checkpoints written)\n",
-                size, static_cast<long long>(summary.steps), differing, reference.size(),
+    std::printf("[measured] %s: restart on %d rank(s) from step %lld of %lld: %zu of %zu "
+                "particles differ in any bit of any field (%d checkpoints written)\n",
+                cfg.run.title.c_str(), size, static_cast<long long>(from),
+                static_cast<long long>(summary.steps), differing, reference.size(),
                 summary.checkpoints);
     EXPECT_EQ(differing, 0u);
   }
@@ -157,15 +161,37 @@ TEST(Restart, BitForBitFromAMidRunCheckpoint) {
       const auto& row = reference.at(s.id[i]); // fields in registry order: x first, then v
       for (std::size_t d = 0; d < 2 * D; ++d) {
         const double mine = d < D ? s.x[i * D + d] : s.v[i * D + d - D];
-        const double scale = d < D ? 3e-3 : 300.0; // the problem's length and speed
+        const double scale = d < D ? length : speed;
         worst = std::max(worst, std::abs(mine - row[d]) / scale);
       }
     }
-    std::printf("[measured] restart on 1 rank from a %d-rank checkpoint: largest difference in "
-                "x, v %.1e (relative to the body size and the impact speed)\n",
-                size, worst);
+    std::printf("[measured] %s: restart on 1 rank from a %d-rank checkpoint: largest difference "
+                "in x, v %.1e (relative to the body size and the impact speed)\n",
+                cfg.run.title.c_str(), size, worst);
     EXPECT_LT(worst, 1e-10);
   }
+}
+
+} // namespace
+
+TEST(Restart, BitForBitFromAMidRunCheckpoint) {
+  const std::string dir = shared_temp_dir();
+  ASSERT_FALSE(dir.empty());
+  check_restart(config::parse_deck(deck(dir + "/out"), "restart.toml"), dir, 40, 80, 3e-3, 300.0);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    fs::remove_all(dir);
+}
+
+TEST(Restart, BitForBitWhileDamageGrows) {
+  // The r-z spall: the checkpoint of step 400 falls while the spall plane is being damaged;
+  // the flaws' thresholds, onsets and fragment sizes are in the checkpoint.
+  const std::string dir = shared_temp_dir();
+  ASSERT_FALSE(dir.empty());
+  check_restart(verification::verification_deck("spall_rz"), dir, 100, 400, 6e-3, 200.0);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
     fs::remove_all(dir);
 }
