@@ -114,6 +114,40 @@ TEST(Spall1D, SpallPlaneFormsWhereTheReleaseWavesCross) {
   EXPECT_LE(damaged_tension, 0.0);
 }
 
+TEST(Spall1D, SmoothingLengthSeparationShrinksTheDamagedParticles) {
+  // The spall problem with the other separation method of seed 000: a fully damaged particle's
+  // h is 0.8 of the h its density gives, and the target still spalls at the crossing plane.
+  auto cfg = verification::verification_deck("spall_1d");
+  cfg.materials[0].damage.separation = config::Separation::smoothing_length;
+  // h is set from the density (and the damage) when a step's rates are evaluated: compare the
+  // particles that were fully damaged already at the step before, with a tolerance for the
+  // density change over one step.
+  double worst = 0.0, full_x = 0.0;
+  bool full = false;
+  std::vector<std::int64_t> before, now;
+  verification::run_observed(cfg, [&](const core::ParticleStore& s, double) {
+    now.clear();
+    for (std::size_t i = 0; i < s.n_real(); ++i)
+      if (s.damage[i] >= 1.0) {
+        if (!full)
+          full_x = s.x[i];
+        full = true;
+        now.push_back(s.id[i]);
+        if (std::find(before.begin(), before.end(), s.id[i]) == before.end())
+          continue;
+        const double h_density = cfg.sph.h_over_dx * s.m[i] / s.rho[i];
+        worst = std::max(worst, std::abs(s.h[i] / h_density - 0.8));
+      }
+    before = now;
+  });
+  ASSERT_TRUE(full);
+  std::printf("[measured] smoothing-length separation: h / h(rho) of fully damaged particles "
+              "within %.1e of 0.8; first full damage at %.4f mm\n",
+              worst, full_x * 1e3);
+  EXPECT_LT(worst, 1e-2);
+  EXPECT_NEAR(full_x, 4e-3, 2.0 * cfg.sph.h_over_dx * cfg.bodies[1].spacing);
+}
+
 namespace {
 
 // The values of `field` (one per particle) of the column of particles k (0: on the axis) of the

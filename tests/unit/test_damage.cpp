@@ -281,3 +281,21 @@ TEST(DamageCoupling, YieldFallsLinearlyAndShearModulusMayScale) {
   solid.stress_rate(s, L);
   EXPECT_DOUBLE_EQ(s.dS_dt[SymmetricTensor::xy], 2.0 * G * 0.5 * 1e3);
 }
+
+TEST(DamageSeparation, SmoothingLengthShrinksToEightTenths) {
+  config::Config cfg;
+  config::Material m;
+  m.strength.type = config::StrengthType::elastic;
+  m.strength.shear_modulus = G;
+  m.damage = grady_kipp(3, true);
+  m.damage.separation = config::Separation::smoothing_length;
+  cfg.materials.push_back(m);
+  const material::DamageResponse response(cfg, 2.0);
+  auto s = one_particle(0.0, 3, false);
+  EXPECT_DOUBLE_EQ(response.smoothing_length_factor(s, 0), 1.0);
+  s.damage[0] = 0.5;
+  EXPECT_DOUBLE_EQ(response.smoothing_length_factor(s, 0), 0.9);
+  s.damage[0] = 1.0;
+  EXPECT_DOUBLE_EQ(response.smoothing_length_factor(s, 0), 0.8);
+  EXPECT_FALSE(response.uses_sum_exclusion());
+}
