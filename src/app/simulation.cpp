@@ -9,7 +9,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "shard/analysis/fragments.hpp"
 #include "shard/integrate/state_check.hpp"
+#include "shard/io/fragment_table.hpp"
 #include "shard/io/hdf5_dump.hpp"
 #include "shard/io/history.hpp"
 #include "shard/io/xdmf.hpp"
@@ -91,6 +93,31 @@ std::string format_seconds(double s) {
   else
     std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
   return buf;
+}
+
+template <class T> std::vector<T> first_n(const std::vector<T>& values, std::size_t n) {
+  return {values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n)};
+}
+
+// Collective: the fragments of the real particles (damage 0 without solid mechanics).
+std::vector<analysis::Fragment>
+fragments_of(const core::ParticleStore& s, const config::FragmentSection& section, MPI_Comm comm) {
+  const std::size_t n = s.n_real();
+  const std::size_t nd = n * static_cast<std::size_t>(s.dim());
+  analysis::FragmentInput in;
+  in.dim = s.dim();
+  in.id = first_n(s.id, n);
+  in.material = first_n(s.material, n);
+  in.x = first_n(s.x, nd);
+  in.v = first_n(s.v, nd);
+  in.m = first_n(s.m, n);
+  in.h = first_n(s.h, n);
+  in.damage = s.solid() ? first_n(s.damage, n) : std::vector<double>(n, 0.0);
+  in.active = first_n(s.active, n);
+  analysis::FragmentOptions options;
+  options.link_factor = section.link_factor;
+  options.damage_threshold = section.damage_threshold;
+  return analysis::find_fragments(in, options, comm);
 }
 
 } // namespace
@@ -309,6 +336,37 @@ void Simulation::write_dump(double time, std::int64_t step) {
                  std::span<const std::int64_t>(store_.id.data() + first, n_local), views, ints);
   output_->xdmf->add(io::xdmf_entry(file, header, n_global, views, ints));
   ++output_->dumps;
+  if (cfg_.fragments.at_dumps) {
+    const auto table = fragments_of(store_, cfg_.fragments, domain_.comm());
+    const fs::path csv =
+        fs::path(output_->dir) / (fs::path(file).stem().string() + "_fragments.csv");
+    io::write_fragment_csv(domain_.comm(), csv.string(), table);
+  }
+  io_seconds_ += MPI_Wtime() - t0;
+}
+
+void Simulation::report_fragments(double time, std::int64_t step, RunSummary& sum) {
+  const auto table = fragments_of(store_, cfg_.fragments, domain_.comm());
+  sum.fragments = static_cast<std::int64_t>(table.size());
+  const auto largest = std::max_element(
+      table.begin(), table.end(), [](const auto& a, const auto& b) { return a.mass < b.mass; });
+  if (largest != table.end()) {
+    sum.largest_fragment_mass = largest->mass;
+    sum.largest_fragment_particles = largest->particles;
+  }
+  if (!output_)
+    return;
+  const double t0 = MPI_Wtime();
+  const std::string base = (fs::path(output_->dir) / (output_->basename + "_fragments")).string();
+  io::FragmentTableHeader header;
+  header.time = time;
+  header.step = step;
+  header.deck_text = cfg_.deck_text;
+  header.link_factor = cfg_.fragments.link_factor;
+  header.damage_threshold = cfg_.fragments.damage_threshold;
+  io::write_fragment_csv(domain_.comm(), base + ".csv", table);
+  io::write_fragment_hdf5(domain_.comm(), base + ".h5", table, header);
+  sum.fragment_table = base + ".csv";
   io_seconds_ += MPI_Wtime() - t0;
 }
 
@@ -470,6 +528,8 @@ RunSummary Simulation::run() {
   }
   if (!sum.stopped && output_ && output_->dumps > 0 && output_->xdmf->dumps().back().step != step)
     write_dump(t, step);
+  if (!sum.stopped && config::reports_fragments(cfg_))
+    report_fragments(t, step, sum);
   if (!sum.stopped && output_ && domain_.is_root())
     std::ofstream(fs::path(output_->dir) / "finished") << "step " << step << " time " << t << "\n";
 
@@ -517,6 +577,11 @@ RunSummary Simulation::run() {
                 ph.density, ph.eos, ph.forces, ph.update, ph.communication,
                 propagator_->neighbour_builds(), propagator_->repartitions(),
                 100.0 * propagator_->imbalance());
+    if (sum.fragments >= 0)
+      std::printf("  fragments: %lld (largest %.3e kg, %lld particles)%s%s\n",
+                  static_cast<long long>(sum.fragments), sum.largest_fragment_mass,
+                  static_cast<long long>(sum.largest_fragment_particles),
+                  sum.fragment_table.empty() ? "" : " -> ", sum.fragment_table.c_str());
     if (sum.deactivated > 0)
       std::printf("  %lld particle(s) became inert free-flyers (active box, velocity cut-off)\n",
                   static_cast<long long>(sum.deactivated));

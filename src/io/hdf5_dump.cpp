@@ -1,8 +1,6 @@
 #include "shard/io/hdf5_dump.hpp"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -15,83 +13,21 @@
 #include <system_error>
 #include <utility>
 
+#include "durable_file.hpp"
+#include "hdf5_support.hpp"
+
 namespace shard::io {
 namespace {
+
+using detail::Handle;
+using detail::hdf5_error_text;
+using detail::hdf5_failure;
+using detail::silence_hdf5;
+using detail::vlen_utf8_type;
 
 constexpr const char* format_name = "shard-dump";
 constexpr std::int64_t format_version = 1;
 constexpr const char* dimensionless = "1";
-
-// --- HDF5 plumbing --------------------------------------------------------------------------
-
-void silence_hdf5() {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-}
-
-herr_t keep_innermost(unsigned depth, const H5E_error2_t* error, void* out) {
-  if (depth == 0 && error->desc != nullptr) {
-    *static_cast<std::string*>(out) = error->desc;
-  }
-  return 0;
-}
-
-// The most specific message on the HDF5 error stack, which is then cleared.
-std::string hdf5_error_text() {
-  std::string text;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &text);
-  H5Eclear2(H5E_DEFAULT);
-  return text;
-}
-
-std::string hdf5_failure(const std::string& what) {
-  const std::string detail = hdf5_error_text();
-  return detail.empty() ? what : what + " (HDF5: " + detail + ")";
-}
-
-// Owns one HDF5 identifier.
-class Handle {
-public:
-  using Closer = herr_t (*)(hid_t);
-  Handle() = default;
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  Handle(Handle&& other) noexcept
-      : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
-  Handle& operator=(Handle&& other) noexcept {
-    if (this != &other) {
-      close();
-      id_ = std::exchange(other.id_, H5I_INVALID_HID);
-      closer_ = other.closer_;
-    }
-    return *this;
-  }
-  ~Handle() { close(); }
-
-  [[nodiscard]] hid_t get() const { return id_; }
-  [[nodiscard]] bool valid() const { return id_ >= 0; }
-  // Closes now; returns false if HDF5 reported an error (e.g. a failed flush).
-  bool close() {
-    if (id_ < 0) {
-      return true;
-    }
-    const herr_t status = closer_(std::exchange(id_, H5I_INVALID_HID));
-    return status >= 0;
-  }
-
-private:
-  hid_t id_ = H5I_INVALID_HID;
-  Closer closer_ = nullptr;
-};
-
-Handle vlen_utf8_type() {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  if (type.valid()) {
-    H5Tset_size(type.get(), H5T_VARIABLE);
-    H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  }
-  return type;
-}
 
 // --- Collective decisions -------------------------------------------------------------------
 
@@ -597,15 +533,8 @@ public:
       hdf5_error_text();
       fail("not an HDF5 file");
     }
-    const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    check(fapl.get(), "cannot create a file access property list");
-    check(H5Pset_fapl_sec2(fapl.get()), "cannot select the POSIX driver");
-    check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "cannot set the close degree");
-#if H5_VERSION_GE(1, 10, 7)
-    // Dumps are complete before they get their name, so no lock is needed, and cluster file
-    // systems often refuse one.
-    check(H5Pset_file_locking(fapl.get(), false, true), "cannot disable file locking");
-#endif
+    const Handle fapl = detail::serial_file_access();
+    check(fapl.get(), "cannot set up serial file access");
     const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
     check(file.get(), "the HDF5 file cannot be opened (truncated or damaged?)");
 
@@ -896,26 +825,8 @@ void write_dump(MPI_Comm comm, const std::string& path, const DumpHeader& header
 
   // Every rank has closed the file once close() agreed; rank 0 makes it durable before it takes
   // the final name.
-  std::string rename_error;
-  if (col.rank() == 0) {
-    std::error_code error;
-    const int fd = ::open(tmp_path.c_str(), O_RDONLY);
-    if (fd < 0 || ::fsync(fd) != 0) {
-      rename_error = std::string("cannot flush ") + tmp_path + ": " + std::strerror(errno);
-    }
-    if (fd >= 0) {
-      ::close(fd);
-    }
-    if (rename_error.empty()) {
-      std::filesystem::rename(tmp_path, path, error);
-      if (error) {
-        rename_error = "cannot rename " + tmp_path + ": " + error.message();
-      }
-    }
-    if (!rename_error.empty()) {
-      std::filesystem::remove(tmp_path, error);
-    }
-  }
+  const std::string rename_error =
+      col.rank() == 0 ? detail::commit_file(tmp_path, path) : std::string();
   col.agree(rename_error.empty(), rename_error);
 }
 

@@ -3,9 +3,10 @@ file(GLOB SHARD_REGRESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/t
 add_executable(shard_regression_tests ${SHARD_REGRESSION_TESTS} mpi_gtest_main.cpp
                verification_support.cpp)
 target_link_libraries(shard_regression_tests PRIVATE shard_lib GTest::gtest)
-target_compile_definitions(shard_regression_tests PRIVATE SHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(shard_regression_tests PRIVATE SHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SHARD_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(shard_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression
-                     TEST_FILTER "-RankIndependence.*:*Validation.*:Restart.*")
+                     TEST_FILTER "-RankIndependence.*:*Validation.*:Restart.*:FragmentOutput.*")
 
 # The same problems on several ranks must give the same answer as on one.
 set(SHARD_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
@@ -23,5 +24,14 @@ foreach(np 1 2)
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
                    $<TARGET_FILE:shard_regression_tests> --gtest_filter=Restart.*)
   set_tests_properties(restart_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${SHARD_MPI_ENV}"
+                       PROCESSORS 2)
+endforeach()
+
+# The fragment tables of a run are written by rank 0 alone, on one rank and on several.
+foreach(np 1 2)
+  add_test(NAME fragment_output_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   $<TARGET_FILE:shard_regression_tests> --gtest_filter=FragmentOutput.*)
+  set_tests_properties(fragment_output_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${SHARD_MPI_ENV}"
                        PROCESSORS 2)
 endforeach()

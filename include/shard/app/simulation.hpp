@@ -2,6 +2,7 @@
 // A run: setup, the time loop with output, history and progress, and a summary at the end.
 #include <mpi.h>
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,12 @@ struct RunSummary {
   // this checkpoint.
   bool stopped = false;
   std::string last_checkpoint;
+  // The fragments of the final state, in runs that report them (config::reports_fragments);
+  // -1: not computed (also when the run stopped to be continued).
+  std::int64_t fragments = -1;
+  double largest_fragment_mass = 0.0; // kg, the most massive fragment
+  std::int64_t largest_fragment_particles = 0;
+  std::string fragment_table; // the CSV written at the end ("" without output)
 };
 
 // Asks a running simulation to write a checkpoint and stop at the end of the current step
@@ -70,6 +77,9 @@ public:
 private:
   void open_output(const RunState* resume);
   void write_dump(double time, std::int64_t step);
+  // Collective: the fragments of the final state into the summary and, with output, the
+  // <basename>_fragments.csv and .h5 tables.
+  void report_fragments(double time, std::int64_t step, RunSummary& sum);
   // Writes a checkpoint of the current state and continues from it as a restart would.
   void checkpoint(RunState& state);
   void start_from(const Checkpoint& checkpoint);
