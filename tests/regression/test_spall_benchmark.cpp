@@ -1,0 +1,132 @@
+// Benchmark 2 of the design card, steel-plate spall after Mock & Holt (seed 000) in r-z, at CI
+// resolution: the free-surface velocity on the axis (its first plateau is the impact speed of a
+// symmetric impact, and its pull-back measures the spall strength) and the depth of the spall
+// plane against the wave-timing crossing of the releases. The production resolution of the
+// decks runs in tools/validate (SpallBenchmarkValidation).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "shard/config/deck.hpp"
+#include "verification_support.hpp"
+
+using namespace shard;
+
+namespace {
+
+struct SpallResult {
+  double peak_velocity = 0.0;     // m/s, first maximum of the axis free-surface velocity
+  double pullback_velocity = 0.0; // m/s, the minimum that follows it
+  double spall_depth = -1.0;      // m, z of the first fully damaged target particle near the axis
+  double damaged_fraction = 0.0;  // of the target's particles near the axis, fully damaged
+};
+
+config::Config benchmark_deck(const std::string& name) {
+  return config::load_deck(std::string(SHARD_SOURCE_DIR) + "/inputs/benchmarks/" + name + ".toml");
+}
+
+// Runs the deck with the bodies' lattice at `spacing`; "near the axis" is r < 5 mm, where the
+// plates' edges (20 mm away) are not felt before the end.
+SpallResult run_spall(config::Config cfg, double spacing) {
+  for (auto& b : cfg.bodies)
+    b.spacing = spacing;
+  SpallResult out;
+  bool past_peak = false;
+  double axis_rear = -1.0; // z of the axis particle at the target's rear face
+  std::int64_t rear_id = -1;
+  verification::run_observed(cfg, [&](const core::ParticleStore& s, double t) {
+    if (t == 0.0) {
+      for (std::size_t i = 0; i < s.n_real(); ++i)
+        if (s.x[2 * i] < spacing && s.x[2 * i + 1] > axis_rear) {
+          axis_rear = s.x[2 * i + 1];
+          rear_id = s.id[i];
+        }
+      out.pullback_velocity = 1e300;
+    }
+    for (std::size_t i = 0; i < s.n_real(); ++i) {
+      if (s.id[i] != rear_id)
+        continue;
+      const double v = s.v[2 * i + 1];
+      if (!past_peak && v < out.peak_velocity - 0.05 * std::abs(out.peak_velocity) &&
+          out.peak_velocity > 0.0)
+        past_peak = true;
+      if (!past_peak)
+        out.peak_velocity = std::max(out.peak_velocity, v);
+      else
+        out.pullback_velocity = std::min(out.pullback_velocity, v);
+    }
+    double n = 0.0, full = 0.0;
+    for (std::size_t i = 0; i < s.n_real(); ++i) {
+      if (s.x[2 * i] > 5e-3 || s.body[i] != 1.0)
+        continue;
+      n += 1.0;
+      if (s.damage[i] >= 1.0) {
+        full += 1.0;
+        if (out.spall_depth < 0.0 && s.x[2 * i + 1] > 1e-3)
+          out.spall_depth = s.x[2 * i + 1];
+      }
+    }
+    out.damaged_fraction = full / n;
+  });
+  return out;
+}
+
+// Novikov's acoustic estimate of the spall strength from the pull-back, 0.5 rho0 c0 du.
+double spall_strength(const SpallResult& r) {
+  return 0.5 * 7830.0 * 4578.0 * (r.peak_velocity - r.pullback_velocity);
+}
+
+void report(const char* what, const SpallResult& r) {
+  const double strength = spall_strength(r);
+  std::printf("[measured] %s: free surface on the axis peaks at %.1f m/s, pulls back to %.1f m/s "
+              "(spall strength 0.5 rho0 c0 du = %.2f GPa); first full damage at z = %.3f mm; fully "
+              "damaged: %.1f%% of the target near the axis\n",
+              what, r.peak_velocity, r.pullback_velocity, strength / 1e9, r.spall_depth * 1e3,
+              100.0 * r.damaged_fraction);
+}
+
+// The physics checks of both resolutions, h the smoothing length.
+//  - The first plateau of the free surface: u_fs = 2 u_p = the impact speed in a symmetric
+//    impact of a fluid; strength makes it differ by up to the elastic-plastic hysteresis,
+//    about 2 Y0 / (rho0 c_L) = 34 m/s for Y0 = A = 792 MPa.
+//  - 150 m/s (below the spall threshold, 3 GPa +-10%, in tension): no spall: the free surface
+//    velocity swings back by most of its peak and under 5% of the target is fully damaged.
+//  - 250 m/s: a spall plane where the releases first cross, z = 6 - 3 = 3 mm, within 2 h; the
+//    pull-back arrested at a spall strength within the threshold band widened by the 10%
+//    uncertainty of the acoustic estimate, 2.43 to 3.63 GPa.
+void check(const config::Config& cfg, double speed, const SpallResult& r, double h) {
+  report(cfg.run.title.c_str(), r);
+  EXPECT_NEAR(r.peak_velocity, speed, 2.0 * 792e6 / (7830.0 * 5900.0)) << speed << " m/s";
+  if (speed < 200.0) {
+    EXPECT_LT(r.pullback_velocity, 0.3 * r.peak_velocity) << speed << " m/s";
+    EXPECT_LT(r.damaged_fraction, 0.05) << speed << " m/s";
+  } else {
+    ASSERT_GT(r.spall_depth, 0.0) << "no spall at " << speed << " m/s";
+    EXPECT_NEAR(r.spall_depth, 3e-3, 2.0 * h) << speed << " m/s";
+    EXPECT_GT(spall_strength(r), 2.43e9) << speed << " m/s";
+    EXPECT_LT(spall_strength(r), 3.63e9) << speed << " m/s";
+  }
+}
+
+} // namespace
+
+TEST(SpallBenchmark, SteelPlatesAtCiResolution) {
+  // 0.25 mm spacing (h = 0.5 mm; 80 x 36 particles).
+  const double spacing = 0.25e-3;
+  for (const double speed : {150.0, 250.0}) {
+    const auto cfg = benchmark_deck("spall_steel_plates_rz_" + std::to_string(int(speed)));
+    check(cfg, speed, run_spall(cfg, spacing), 2.0 * spacing);
+  }
+}
+
+TEST(SpallBenchmarkValidation, SteelPlatesAtTheDecksResolution) {
+  for (const double speed : {150.0, 250.0}) {
+    const auto cfg = benchmark_deck("spall_steel_plates_rz_" + std::to_string(int(speed)));
+    const double spacing = cfg.bodies[0].spacing;
+    check(cfg, speed, run_spall(cfg, spacing), cfg.sph.h_over_dx * spacing);
+  }
+}
