@@ -54,6 +54,13 @@ bool reports_fragments(const Config& cfg) {
   return cfg.fragments.enabled || damage_models(cfg);
 }
 
+bool compaction(const Config& cfg) {
+  for (const auto& m : cfg.materials)
+    if (m.eos.type == EosType::afc)
+      return true;
+  return false;
+}
+
 bool cagnoux_glenn(const Config& cfg) {
   for (const auto& m : cfg.materials)
     if (m.damage.type == DamageType::cagnoux_glenn)

@@ -405,6 +405,8 @@ constexpr std::array<std::string_view, 8> mie_gruneisen_keys{"type", "c0",     "
 constexpr std::array<std::string_view, 5> us_up_keys{"type", "c0", "s", "gamma0", "p_min"};
 constexpr std::array<std::string_view, 11> tillotson_keys{
     "type", "A", "B", "a", "b", "alpha", "beta", "e0", "e_iv", "e_cv", "p_min"};
+constexpr std::array<std::string_view, 9> afc_eos_keys{
+    "type", "p_crush", "mu_crush", "mu_lock", "K1", "K2", "K3", "k_lock", "t_max"};
 
 // The tension cut-off of the solid equations of state: p_min <= 0.
 void read_p_min(const TableReader& eos, EosParameters& p) {
@@ -452,13 +454,34 @@ void read_tillotson(const TableReader& eos, EosParameters& p) {
   read_p_min(eos, p);
 }
 
+void read_afc_eos(const TableReader& eos, EosParameters& p) {
+  eos.allow_only(afc_eos_keys);
+  auto& a = p.afc;
+  a.p_crush = eos.required_number("p_crush", greater_than(0.0));
+  a.mu_crush = eos.required_number("mu_crush", greater_than(0.0));
+  a.mu_lock = eos.required_number("mu_lock", greater_than(a.mu_crush));
+  a.K1 = eos.required_number("K1");
+  a.K2 = eos.required_number("K2");
+  a.K3 = eos.required_number("K3");
+  a.t_max = eos.required_number("t_max", greater_than(0.0));
+  a.k_lock = eos.number_or("k_lock", 0.0, greater_than(0.0));
+  if (!eos.has("k_lock")) {
+    a.k_lock = 0.0;
+    const double slope = a.K1 + 2.0 * a.K2 * a.mu_lock + 3.0 * a.K3 * a.mu_lock * a.mu_lock;
+    if (!(slope > 0.0)) {
+      eos.fail_missing("k_lock");
+    }
+  }
+}
+
 EosParameters read_eos(const TableReader& eos, double density) {
   if (!eos.has("type")) {
     std::vector<std::string_view> all_keys;
     for (const auto keys : {std::span<const std::string_view>(ideal_gas_keys),
                             std::span<const std::string_view>(mie_gruneisen_keys),
                             std::span<const std::string_view>(us_up_keys),
-                            std::span<const std::string_view>(tillotson_keys)}) {
+                            std::span<const std::string_view>(tillotson_keys),
+                            std::span<const std::string_view>(afc_eos_keys)}) {
       for (const auto key : keys) {
         if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
           all_keys.push_back(key);
@@ -473,7 +496,8 @@ EosParameters read_eos(const TableReader& eos, double density) {
   p.type = *eos.choice<EosType>("type", {{"ideal-gas", EosType::ideal_gas},
                                          {"mie-gruneisen", EosType::mie_gruneisen},
                                          {"us-up", EosType::us_up},
-                                         {"tillotson", EosType::tillotson}});
+                                         {"tillotson", EosType::tillotson},
+                                         {"afc", EosType::afc}});
   switch (p.type) {
   case EosType::ideal_gas:
     eos.allow_only(ideal_gas_keys);
@@ -487,6 +511,9 @@ EosParameters read_eos(const TableReader& eos, double density) {
     break;
   case EosType::tillotson:
     read_tillotson(eos, p);
+    break;
+  case EosType::afc:
+    read_afc_eos(eos, p);
     break;
   }
   return p;
@@ -505,12 +532,17 @@ constexpr std::array<std::string_view, 11> johnson_cook_keys{"type",
                                                              "melt_temperature",
                                                              "specific_heat"};
 
+constexpr std::array<std::string_view, 11> afc_strength_keys{
+    "type",   "shear_modulus",   "C1", "C2", "C3", "C4", "C11", "An",
+    "p_lock", "extension_ratio", "D1"};
+
 StrengthParameters read_strength(const TableReader& t) {
   StrengthParameters p;
   p.type = t.choice<StrengthType>("type", {{"hydrodynamic", StrengthType::hydrodynamic},
                                            {"elastic", StrengthType::elastic},
                                            {"elastic-plastic", StrengthType::elastic_plastic},
-                                           {"johnson-cook", StrengthType::johnson_cook}})
+                                           {"johnson-cook", StrengthType::johnson_cook},
+                                           {"afc", StrengthType::afc}})
                .value_or(p.type);
   if (!t.has("type")) {
     t.fail_missing("type");
@@ -545,6 +577,21 @@ StrengthParameters read_strength(const TableReader& t) {
                  ", got " + detail::format_number(jc.melt_temperature));
     }
     jc.specific_heat = t.required_number("specific_heat", greater_than(0.0));
+    break;
+  }
+  case StrengthType::afc: {
+    t.allow_only(afc_strength_keys);
+    auto& a = p.afc;
+    a.C1 = t.required_number("C1", greater_than(0.0));
+    a.C2 = t.required_number("C2", interval(0.0, closed_end, a.C1, closed_end));
+    a.C3 = t.required_number("C3");
+    a.C4 = t.required_number("C4", at_least(0.0));
+    a.C11 = t.required_number("C11");
+    a.An = t.required_number("An", greater_than(0.0));
+    a.p_lock = t.required_number("p_lock", greater_than(0.0));
+    a.extension_ratio = t.number_or("extension_ratio", a.extension_ratio,
+                                    interval(0.5, closed_end, 1.0, closed_end));
+    a.D1 = t.required_number("D1", greater_than(0.0));
     break;
   }
   }
@@ -678,8 +725,17 @@ std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
     }
     m.density = t.required_number("density", greater_than(0.0));
     m.eos = read_eos(t.required_subtable("eos"), m.density);
+    const bool afc_eos = m.eos.type == EosType::afc;
     if (const auto strength = t.subtable("strength")) {
       m.strength = read_strength(*strength);
+      if ((m.strength.type == StrengthType::afc) != afc_eos) {
+        strength->fail(*strength->find("type"),
+                       strength->key_in("type") + " " + toml_string(*strength->string("type")) +
+                           (afc_eos ? ": the AFC equation of state needs strength type \"afc\""
+                                    : " needs the AFC equation of state (eos type \"afc\")"));
+      }
+      m.strength.afc.eos = m.eos.afc;
+      m.strength.afc.rho0 = m.density;
       if (m.strength.type != StrengthType::hydrodynamic && m.eos.type == EosType::ideal_gas) {
         strength->fail(*strength->find("type"),
                        strength->key_in("type") + " " + toml_string(*strength->string("type")) +
@@ -690,8 +746,15 @@ std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
     if (const auto as = t.subtable("artificial_stress")) {
       m.artificial_stress = read_artificial_stress(*as);
     }
+    if (afc_eos && !t.has("strength")) {
+      t.fail_missing("strength");
+    }
     if (const auto damage = t.subtable("damage")) {
       m.damage = read_damage(*damage, m.strength);
+      if (m.strength.type == StrengthType::afc && m.damage.type != DamageType::none) {
+        damage->fail(*damage->find("type"), "[material.damage] cannot be combined with strength "
+                                            "type \"afc\", which has its own damage (eq. 9)");
+      }
     }
     materials.push_back(std::move(m));
   }

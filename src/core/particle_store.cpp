@@ -67,6 +67,13 @@ void ParticleStore::enable_damage(int max_flaws, bool cagnoux_glenn) {
   }
 }
 
+void ParticleStore::enable_compaction() {
+  if (n_total_ != 0)
+    throw std::logic_error("ParticleStore::enable_compaction: the store already has particles");
+  if (find("compaction") == nullptr)
+    add("compaction", 1, "1", compaction);
+}
+
 void ParticleStore::add(const std::string& name, int components, const std::string& unit,
                         std::vector<double>& data) {
   registry_.push_back({name, components, unit, &data});

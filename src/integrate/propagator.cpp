@@ -178,7 +178,10 @@ private:
   void equation_of_state() {
     core::ScopedTimer t(times_.eos);
     for (std::size_t i = 0; i < s_.n_real(); ++i) {
-      const auto st = eos_[static_cast<std::size_t>(s_.material[i])]->evaluate(s_.rho[i], s_.u[i]);
+      const auto& eos = *eos_[static_cast<std::size_t>(s_.material[i])];
+      const auto st = eos.has_compaction()
+                          ? eos.evaluate_compacted(s_.rho[i], s_.u[i], s_.compaction[i])
+                          : eos.evaluate(s_.rho[i], s_.u[i]);
       s_.p[i] = st.p;
       s_.cs[i] = st.cs;
     }

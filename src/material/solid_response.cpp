@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "shard/material/strength/afc_strength.hpp"
+
 namespace shard::material {
 
 SolidResponse::SolidResponse(const std::vector<config::Material>& materials) {
@@ -38,13 +40,19 @@ void SolidResponse::plastic_return(core::ParticleStore& s, bool commit, double d
       continue;
     const double T = model->temperature(s.u[i]);
     s.temperature[i] = T;
-    const StrengthState state{s.plastic_strain[i], s.strain_rate[i], T, s.damage[i]};
+    StrengthState state{s.plastic_strain[i], s.strain_rate[i], T, s.damage[i]};
     auto S = SymmetricTensor::load(&s.stress_deviator[i * 6]);
+    if (model->invariant_dependent()) {
+      state.pressure = s.p[i];
+      state.cos_3theta = lode_cos_3theta(S);
+    }
     const double dep = radial_return(S, model->yield_stress(state), shear_modulus(s, i));
     S.store(&s.stress_deviator[i * 6]);
     if (commit) {
       s.plastic_strain[i] += dep;
       s.plastic_strain_rate[i] = dt > 0.0 ? dep / dt : 0.0;
+      if (model->invariant_dependent())
+        model->commit_history({s.damage[i], s.compaction[i]}, state, s.rho[i], dep);
     }
   }
 }

@@ -17,6 +17,8 @@ void register_fields(const config::Config& cfg, core::ParticleStore& s) {
     s.enable_solid();
   if (config::damage_models(cfg))
     s.enable_damage(config::max_flaws(cfg), config::cagnoux_glenn(cfg));
+  if (config::compaction(cfg))
+    s.enable_compaction();
 }
 
 void build_particles(const config::Config& cfg, core::ParticleStore& s) {
@@ -86,6 +88,8 @@ void build_particles(const config::Config& cfg, core::ParticleStore& s) {
     }
     s.active[i] = 1.0;
     s.clamped[i] = 0.0;
+    if (!s.compaction.empty())
+      s.compaction[i] = 0.0;
     s.body[i] = static_cast<double>(made[i].body);
     // Clamped regions: the particles inside move with the region's velocity for the whole run.
     for (const auto& b : cfg.boundaries) {

@@ -4,6 +4,8 @@
 // constants are checked against seed paper 002, Table 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +106,8 @@ double bulk_sound_speed(const config::EosParameters& eos) {
     return eos.mie_gruneisen.c0;
   case config::EosType::us_up:
     return eos.us_up.c0;
+  case config::EosType::afc: // the elastic bulk wave speed sqrt(Ke / rho0)
+    return std::sqrt(eos.afc.p_crush / eos.afc.mu_crush / eos.rho0);
   default:
     return 0.0;
   }
@@ -137,8 +141,8 @@ TEST(MaterialLibrary, EveryFileLoadsAsOneSolidMaterial) {
     EXPECT_EQ(m.name, *name);
     EXPECT_GT(m.density, 0.0);
     EXPECT_TRUE(m.eos.type == config::EosType::mie_gruneisen ||
-                m.eos.type == config::EosType::us_up)
-        << "the EOS must be \"mie-gruneisen\" or \"us-up\"";
+                m.eos.type == config::EosType::us_up || m.eos.type == config::EosType::afc)
+        << "the EOS must be \"mie-gruneisen\", \"us-up\" or \"afc\"";
     EXPECT_EQ(m.eos.rho0, m.density);
   }
 }

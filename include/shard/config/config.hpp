@@ -18,8 +18,8 @@ enum class KernelType { cubic_spline, wendland_c2, wendland_c4 };
 enum class DensityMethod { summation, continuity };
 enum class Lattice { cubic, hcp };
 enum class ShapeType { segment, rectangle, disk, annulus, box, sphere, cylinder, plate };
-enum class EosType { ideal_gas, mie_gruneisen, us_up, tillotson };
-enum class StrengthType { hydrodynamic, elastic, elastic_plastic, johnson_cook };
+enum class EosType { ideal_gas, mie_gruneisen, us_up, tillotson, afc };
+enum class StrengthType { hydrodynamic, elastic, elastic_plastic, johnson_cook, afc };
 enum class BoundaryType { reflecting, periodic, wall, clamped };
 enum class DamageType { none, grady_kipp, cagnoux_glenn, johnson_cook };
 enum class FlawSeeding { sphsf, benz_asphaug };
@@ -116,6 +116,20 @@ struct TillotsonParameters {
   double e_cv = 0.0;  // J/kg, energy of complete vaporisation, > e_iv
 };
 
+// The pressure-volume law of the Advanced Fundamental Concrete model (deck type "afc"; seed 002,
+// section 2.1): elastic to (p_crush, mu_crush), crushing on a cubic to mu_lock, then locked;
+// mu = rho / rho0 - 1, pressure positive in compression.
+struct AfcEosParameters {
+  double p_crush = 0.0;  // Pa, > 0
+  double mu_crush = 0.0; // > 0
+  double mu_lock = 0.0;  // > mu_crush
+  double K1 = 0.0;       // Pa, P = K1 mu + K2 mu^2 + K3 mu^3 in the crushing zone
+  double K2 = 0.0;       // Pa
+  double K3 = 0.0;       // Pa
+  double k_lock = 0.0;   // Pa, > 0 (default: the cubic's slope at mu_lock)
+  double t_max = 0.0;    // Pa, the largest tensile pressure, > 0
+};
+
 struct EosParameters {
   EosType type = EosType::ideal_gas;
   double gamma = 1.4; // ideal gas: ratio of specific heats, > 1
@@ -125,6 +139,7 @@ struct EosParameters {
   MieGruneisenParameters mie_gruneisen;
   UsUpParameters us_up;
   TillotsonParameters tillotson;
+  AfcEosParameters afc;
 };
 
 // Johnson & Cook (1983) flow stress (deck strength type "johnson-cook").
@@ -140,11 +155,25 @@ struct JohnsonCookParameters {
   double specific_heat = 0.0;         // J/(kg K), > 0
 };
 
+// The AFC strength surface (deck strength type "afc"; seed 002, eqs. 5, 6 and 9).
+struct AfcStrengthParameters {
+  double C1 = 0.0, C2 = 0.0;    // Pa
+  double C3 = 0.0, C11 = 0.0;   // Huh-Kang rate coefficients
+  double C4 = 0.0;              // pressure slope of the compression surface
+  double An = 0.0;              // 1/Pa
+  double p_lock = 0.0;          // Pa, the surface is flat beyond this pressure (Shard's reading)
+  double extension_ratio = 1.0; // psi of Willam-Warnke, 0.5 <= psi <= 1
+  double D1 = 0.0;              // 1/Pa, damage constant of eq. 9
+  AfcEosParameters eos;         // the material's AFC equation of state (t_max, mu_lock, ...)
+  double rho0 = 0.0;            // kg/m^3
+};
+
 struct StrengthParameters {
   StrengthType type = StrengthType::hydrodynamic;
   double shear_modulus = 0.0;                                    // Pa, > 0 unless hydrodynamic
   double yield_stress = std::numeric_limits<double>::infinity(); // Pa, elastic-plastic
   JohnsonCookParameters johnson_cook;
+  AfcStrengthParameters afc;
 };
 
 // Monaghan (2000) / Gray, Monaghan & Swift (2001) artificial stress against the tensile
@@ -323,5 +352,7 @@ int max_flaws(const Config& cfg);
 bool cagnoux_glenn(const Config& cfg);
 // Whether the run reports fragments: a [fragments] section or a damage model.
 bool reports_fragments(const Config& cfg);
+// Whether any material has the AFC equation of state (its particles carry mu_max).
+bool compaction(const Config& cfg);
 
 } // namespace shard::config

@@ -27,6 +27,8 @@ public:
   // flaws of the Grady-Kipp model, with cagnoux_glenn the onset threshold and fragment size.
   void enable_damage(int max_flaws, bool cagnoux_glenn);
   int max_flaws() const { return max_flaws_; }
+  // Registers `compaction` (mu_max of a crushing equation of state), initially 0.
+  void enable_compaction();
 
   int dim() const { return dim_; }
   std::size_t size() const { return n_total_; }  // owned + ghosts
@@ -88,6 +90,7 @@ public:
   std::vector<double> active_flaws;       // flaws whose activation strain the strain exceeds
   std::vector<double> fracture_threshold; // Pa, Cagnoux-Glenn onset stress
   std::vector<double> fragment_size;      // m, Glenn-Chudnovsky size at onset, 0 before
+  std::vector<double> compaction;         // largest rho / rho0 - 1 reached (enable_compaction)
 
 private:
   void add(const std::string& name, int components, const std::string& unit,

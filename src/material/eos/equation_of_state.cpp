@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shard/material/eos/afc_pressure.hpp"
 #include "shard/material/eos/ideal_gas.hpp"
 #include "shard/material/eos/mie_gruneisen.hpp"
 #include "shard/material/eos/tillotson.hpp"
@@ -34,6 +35,8 @@ std::unique_ptr<EquationOfState> make_equation_of_state(const config::EosParamet
     return std::make_unique<UsUp>(params.rho0, params.us_up, params.p_min);
   case config::EosType::tillotson:
     return std::make_unique<Tillotson>(params.rho0, params.tillotson, params.p_min);
+  case config::EosType::afc:
+    return std::make_unique<AfcPressure>(params.rho0, params.afc);
   }
   throw std::invalid_argument("unknown equation of state");
 }

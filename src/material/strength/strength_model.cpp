@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "shard/material/strength/afc_strength.hpp"
 #include "shard/material/strength/elastic_perfectly_plastic.hpp"
 #include "shard/material/strength/johnson_cook_strength.hpp"
 
@@ -31,6 +32,8 @@ std::unique_ptr<StrengthModel> make_strength_model(const config::StrengthParamet
     return std::make_unique<ElasticPerfectlyPlastic>(params.shear_modulus, params.yield_stress);
   case config::StrengthType::johnson_cook:
     return std::make_unique<JohnsonCookStrength>(params.shear_modulus, params.johnson_cook);
+  case config::StrengthType::afc:
+    return std::make_unique<AfcStrength>(params.shear_modulus, params.afc);
   }
   return nullptr;
 }

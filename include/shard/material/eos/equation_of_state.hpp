@@ -16,6 +16,12 @@ class EquationOfState {
 public:
   virtual ~EquationOfState() = default;
   virtual EosState evaluate(double rho, double u) const = 0;
+  // History-dependent models (the AFC crushing law) also take mu_max, the largest compression
+  // rho / rho0 - 1 the particle has reached (the store's `compaction`).
+  virtual bool has_compaction() const { return false; }
+  virtual EosState evaluate_compacted(double rho, double u, double /*mu_max*/) const {
+    return evaluate(rho, u);
+  }
 };
 
 // The pressure p(rho, u) and its partial derivatives (dp/drho)_u and (dp/du)_rho.

@@ -13,6 +13,14 @@ struct StrengthState {
   double strain_rate = 0.0;    // 1/s, equivalent strain rate sqrt(2/3 e':e') of the deviator e'
   double temperature = 0.0;    // K
   double damage = 0.0;         // 0 (intact) .. 1 (fully damaged)
+  double pressure = 0.0;       // Pa, positive in compression (pressure-dependent surfaces)
+  double cos_3theta = -1.0;    // Lode: (3 sqrt 3 / 2) J3 / J2^(3/2) of the trial deviator
+};
+
+// A model's own history variables of one particle, updated when a step is committed.
+struct StrengthHistory {
+  double& damage;
+  double& compaction; // mu_max of a crushing equation of state
 };
 
 class StrengthModel {
@@ -25,8 +33,16 @@ public:
   // return 0.
   virtual double temperature(double u) const;
   // The damage hook: the yield stress falls linearly to zero as the damage D goes to 1,
-  // Y = (1 - D) flow_stress (seed 000, SPHINX coupling).
-  double yield_stress(const StrengthState& state) const;
+  // Y = (1 - D) flow_stress (seed 000, SPHINX coupling). Models whose surface has its own
+  // damage dependence override it.
+  virtual double yield_stress(const StrengthState& state) const;
+  // Whether the surface depends on the pressure and the Lode angle (then the caller fills
+  // StrengthState::pressure and cos_3theta).
+  virtual bool invariant_dependent() const { return false; }
+  // At the end of a step: the model's history from the committed plastic increment dep (the
+  // state after the return, density rho); nothing for most models.
+  virtual void commit_history(StrengthHistory /*history*/, const StrengthState& /*state*/,
+                              double /*rho*/, double /*dep*/) const {}
 
 protected:
   explicit StrengthModel(double shear_modulus) : shear_modulus_(shear_modulus) {}

@@ -1,0 +1,64 @@
+#include "shard/material/eos/afc_pressure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shard::material {
+
+double afc_cubic_slope_at_lock(const config::AfcEosParameters& p) {
+  const double mu = p.mu_lock;
+  return p.K1 + 2.0 * p.K2 * mu + 3.0 * p.K3 * mu * mu;
+}
+
+AfcPressure::AfcPressure(double rho0, const config::AfcEosParameters& p)
+    : rho0_(rho0), p_(p), k_elastic_(p.p_crush / p.mu_crush),
+      k_lock_(p.k_lock > 0.0 ? p.k_lock : afc_cubic_slope_at_lock(p)),
+      p_lock_(std::max(p.p_crush, cubic(p.mu_lock))) {}
+
+double AfcPressure::cubic(double mu) const {
+  return ((p_.K3 * mu + p_.K2) * mu + p_.K1) * mu;
+}
+
+double AfcPressure::loading_pressure(double mu) const {
+  if (mu <= p_.mu_crush)
+    return k_elastic_ * mu;
+  if (mu <= p_.mu_lock)
+    return std::max(p_.p_crush, cubic(mu));
+  return p_lock_ + k_lock_ * (mu - p_.mu_lock);
+}
+
+double AfcPressure::unloading_modulus(double mu_max) const {
+  if (mu_max <= p_.mu_crush)
+    return k_elastic_;
+  if (mu_max >= p_.mu_lock)
+    return k_lock_;
+  const double f = (mu_max - p_.mu_crush) / (p_.mu_lock - p_.mu_crush);
+  return k_elastic_ + f * (k_lock_ - k_elastic_);
+}
+
+double AfcPressure::plastic_volumetric_strain(double mu_max) const {
+  if (mu_max <= p_.mu_crush)
+    return 0.0;
+  return mu_max - loading_pressure(mu_max) / unloading_modulus(mu_max);
+}
+
+double AfcPressure::pressure(double mu, double mu_max) const {
+  const double P = mu >= mu_max
+                       ? loading_pressure(mu)
+                       : loading_pressure(mu_max) - unloading_modulus(mu_max) * (mu_max - mu);
+  return std::max(P, -p_.t_max);
+}
+
+EosState AfcPressure::evaluate(double rho, double u) const {
+  return evaluate_compacted(rho, u, rho / rho0_ - 1.0);
+}
+
+// The sound speed is that of the elastic unloading, c^2 = K_u / rho0 (dP/drho = K / rho0): the
+// fastest signal, also in the crushing zone where the loading curve is soft or flat.
+EosState AfcPressure::evaluate_compacted(double rho, double /*u*/, double mu_max) const {
+  const double mu = rho / rho0_ - 1.0;
+  const double m = std::max(mu_max, 0.0);
+  return {pressure(mu, m), std::sqrt(unloading_modulus(m) / rho0_)};
+}
+
+} // namespace shard::material
