@@ -44,6 +44,10 @@ const std::vector<std::string> default_fields = {"x", "v", "rho", "p", "u", "h",
 // and in runs with solid mechanics
 const std::vector<std::string> default_solid_fields = {
     "stress_deviator", "plastic_strain", "plastic_strain_rate", "temperature", "damage"};
+// and, where the store has them, the damage models' and the crushing law's scalars (the flaws'
+// activation strains, max_flaws per particle, only when asked for)
+const std::vector<std::string> default_model_fields = {"active_flaws", "fracture_threshold",
+                                                       "fragment_size", "compaction"};
 
 std::string basename_of(const config::Config& cfg) {
   if (!cfg.output.basename.empty())
@@ -193,6 +197,10 @@ void Simulation::open_output(const RunState* resume) {
   if (cfg_.output.fields.empty() && store_.solid())
     output_->fields.insert(output_->fields.end(), default_solid_fields.begin(),
                            default_solid_fields.end());
+  if (cfg_.output.fields.empty())
+    for (const auto& name : default_model_fields)
+      if (store_.find(name) != nullptr)
+        output_->fields.push_back(name);
   if (std::find(output_->fields.begin(), output_->fields.end(), "x") == output_->fields.end())
     output_->fields.insert(output_->fields.begin(), "x");
   // A restart continues its own run's directory.

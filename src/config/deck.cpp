@@ -302,7 +302,7 @@ void read_time(const TableReader& t, const RunSection& run, TimeSection& time) {
 // ---------------------------------------------------------------------------------------------
 // [output]
 
-constexpr std::array<std::string_view, 27> output_field_names{"x",
+constexpr std::array<std::string_view, 28> output_field_names{"x",
                                                               "v",
                                                               "rho",
                                                               "p",
@@ -328,7 +328,8 @@ constexpr std::array<std::string_view, 27> output_field_names{"x",
                                                               "flaw_count",
                                                               "active_flaws",
                                                               "fracture_threshold",
-                                                              "fragment_size"};
+                                                              "fragment_size",
+                                                              "compaction"};
 
 std::string default_basename(const std::string& deck_path) {
   std::string stem = std::filesystem::path(deck_path).stem().string();
