@@ -193,7 +193,8 @@ void read_sph(const TableReader& t, SphSection& sph) {
                    .value_or(sph.kernel);
   sph.h_over_dx =
       t.number_or("h_over_dx", sph.h_over_dx, interval(0.8, closed_end, 3.0, closed_end));
-  // The axisymmetric geometry integrates the continuity equation (theory manual, section 12).
+  // The axisymmetric geometry integrates the continuity equation unless the deck asks for
+  // summation (theory manual, section 12).
   const bool rz = t.deck().geometry_name() == "2d-cylindrical";
   if (rz) {
     sph.density = DensityMethod::continuity;
@@ -201,11 +202,6 @@ void read_sph(const TableReader& t, SphSection& sph) {
   sph.density = t.choice<DensityMethod>("density", {{"summation", DensityMethod::summation},
                                                     {"continuity", DensityMethod::continuity}})
                     .value_or(sph.density);
-  if (rz && sph.density == DensityMethod::summation) {
-    t.fail(*t.find("density"), t.key_in("density") +
-                                   " must be \"continuity\" in geometry \"2d-cylindrical\": "
-                                   "summation density does not conserve energy at the axis yet");
-  }
   if (const auto av = t.subtable("artificial_viscosity")) {
     av->allow_only({"alpha", "beta", "balsara", "epsilon"});
     auto& v = sph.viscosity;

@@ -18,6 +18,7 @@
 #include "shard/kernel/kernel.hpp"
 #include "shard/material/damage/damage_response.hpp"
 #include "shard/material/solid_response.hpp"
+#include "shard/material/strength/symmetric_tensor.hpp"
 #include "shard/neighbour/cell_list.hpp"
 #include "shard/neighbour/space_filling_curve.hpp"
 
@@ -77,6 +78,8 @@ public:
         s_.x[i] += dt * (s_.v_half[i] + s_.xsph[i]);
       for (std::size_t i = 0; i < n * D; ++i)
         s_.v[i] = s_.v_half[i] + half * s_.a[i];
+      if (cylindrical_)
+        reflect_at_axis(n);
       for (std::size_t i = 0; i < n; ++i) {
         s_.u_half[i] = s_.u[i] + half * s_.du_dt[i];
         s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
@@ -165,6 +168,23 @@ private:
       b.insert(b.begin(), axis);
     }
     return b;
+  }
+
+  // A particle that has crossed the axis in the drift comes back as its mirror image: r, v_r
+  // and the shear S_rz change sign (a specular reflection; the axis ghosts do not hold a
+  // particle off the axis, since the pressure of a particle and its own image cancel).
+  void reflect_at_axis(std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s_.x[i * D] >= 0.0)
+        continue;
+      s_.x[i * D] = -s_.x[i * D];
+      s_.v[i * D] = -s_.v[i * D];
+      s_.v_half[i * D] = -s_.v_half[i * D];
+      if (s_.solid()) {
+        s_.stress_deviator[i * 6 + material::SymmetricTensor::xy] *= -1.0;
+        s_.stress_deviator_half[i * 6 + material::SymmetricTensor::xy] *= -1.0;
+      }
+    }
   }
 
   // The mass whose "volume" m / rho sets the smoothing length: m, or for a ring m / (2 pi |r|),

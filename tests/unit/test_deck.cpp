@@ -430,12 +430,7 @@ TEST(Deck, SyntaxErrorBecomesDeckError) {
   EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
 }
 
-TEST(Deck, CylindricalGeometryNeedsContinuityDensity) {
-  const DeckError e = deck_error("[run]\ntitle = \"t\"\ngeometry = \"2d-cylindrical\"\n"
-                                 "end_time = 1\n[sph]\ndensity = \"summation\"\n" +
-                                 k_gas_box);
-  EXPECT_EQ(e.where().line, 6);
-  EXPECT_NE(e.message().find("must be \"continuity\""), std::string::npos);
+TEST(Deck, CylindricalGeometryDefaultsToContinuityDensity) {
   // Without a density key the axisymmetric geometry takes continuity.
   const auto cfg = parse_deck("[run]\ntitle = \"t\"\ngeometry = \"2d-cylindrical\"\n"
                               "end_time = 1\n" +
