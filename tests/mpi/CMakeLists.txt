@@ -47,6 +47,11 @@ if(SHARD_SYSTEM_PYTHON AND NOT SHARD_PYTHON_MODULES_MISSING)
                    ${SHARD_IO_SAMPLE_DIR} ${PROJECT_SOURCE_DIR}/tools/plot_dump.py)
   set_tests_properties(mpi_io_sample_check PROPERTIES LABELS mpi TIMEOUT 300
                        FIXTURES_REQUIRED io_sample)
+  add_test(NAME revolve_rz_dump
+           COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_revolve.py
+                   $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}/tools/revolve.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/revolve_check)
+  set_tests_properties(revolve_rz_dump PROPERTIES LABELS regression TIMEOUT 300)
 else()
   message(STATUS "Python 3 with h5py, numpy and matplotlib not found: skipping mpi_io_sample_check")
 endif()
