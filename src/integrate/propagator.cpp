@@ -367,8 +367,17 @@ private:
         s_.h[i] = cfg_.sph.h_over_dx * std::pow(planar_mass(i) / s_.rho[i], 1.0 / D) *
                   (damage_.any() ? damage_.smoothing_length_factor(s_, i) : 1.0);
       if (lists_valid()) {
-        dom_.update_halo(s_, {{&s_.x, D}, {&s_.v, D}, {&s_.h, 1}, {&s_.active, 1}});
-        ghosts_.follow_sources(s_, {&s_.h, &s_.active}, {&s_.v});
+        // The contact normals of the density pass weigh the neighbours by m / rho: with
+        // continuity density their rho must be the integrated one of this step as well.
+        const bool rho_now = params_.contact && params_.continuity;
+        std::vector<parallel::FieldRef> fields{{&s_.x, D}, {&s_.v, D}, {&s_.h, 1}, {&s_.active, 1}};
+        std::vector<std::vector<double>*> scalars{&s_.h, &s_.active};
+        if (rho_now) {
+          fields.push_back({&s_.rho, 1});
+          scalars.push_back(&s_.rho);
+        }
+        dom_.update_halo(s_, fields);
+        ghosts_.follow_sources(s_, scalars, {&s_.v});
       } else {
         build_lists();
       }
@@ -401,13 +410,18 @@ private:
     if (s_.solid()) {
       std::vector<parallel::FieldRef> fields{
           {&s_.stress_deviator, 6}, {&s_.artificial_stress, 6}, {&s_.gradient_correction, 6}};
-      std::vector<std::vector<double>*> scalars;
+      std::vector<std::vector<double>*> scalars, vectors;
       if (damage_.any()) {
         fields.push_back({&s_.damage, 1});
         scalars.push_back(&s_.damage);
       }
+      // The contact normal of a pair is n_j - n_i: halo and boundary ghosts need theirs.
+      if (params_.contact) {
+        fields.push_back({&s_.contact_normal, D});
+        vectors.push_back(&s_.contact_normal);
+      }
       dom_.update_halo(s_, fields);
-      ghosts_.refresh(s_, scalars, {},
+      ghosts_.refresh(s_, scalars, vectors,
                       {&s_.stress_deviator, &s_.artificial_stress, &s_.gradient_correction});
       params_.damage = damage_.uses_sum_exclusion() ? s_.damage.data() : nullptr;
     }

@@ -189,8 +189,8 @@ TEST(RankIndependence, Noh2DWithXsphAndContinuity) {
 // A 3D impact with strength: a Johnson-Cook copper sphere hits an elastic-plastic steel plate
 // lying on a rigid wall with friction, with the kernel-gradient correction, artificial stress
 // and a symmetry plane: every solid-mechanics field crosses the rank boundaries.
-TEST(RankIndependence, ElasticPlasticImpact3D) {
-  auto cfg = config::parse_deck(std::string(R"(
+static config::Config impact3d(const std::string& extra) {
+  return config::parse_deck(std::string(R"(
 [run]
 title = "3D elastic-plastic impact"
 geometry = "3d"
@@ -203,7 +203,7 @@ density = "continuity"
 gradient_correction = true
 
 )") + verification::copper_johnson_cook +
-                                    R"(
+                                R"(
 
 [[material]]
 name = "steel"
@@ -232,8 +232,19 @@ friction = 0.3
 type = "symmetry"
 point = [0.0, 0.0, 0.0]
 normal = [0.0, 1.0, 0.0]
-)",
-                                "impact3d.toml");
+)" + extra,
+                            "impact3d.toml");
+}
+
+TEST(RankIndependence, ElasticPlasticImpact3D) {
+  compare_with_single_rank(impact3d(""), 100, 1e-10);
+}
+
+// The same with penalty contact and friction between the sphere and the plate: the contact
+// normals of halo and mirror ghosts take part.
+TEST(RankIndependence, ElasticPlasticImpact3DWithContact) {
+  auto cfg = impact3d("\n[contact]\nfriction = 0.2\n");
+  cfg.run.title = "3D elastic-plastic impact with contact";
   compare_with_single_rank(cfg, 100, 1e-10);
 }
 
