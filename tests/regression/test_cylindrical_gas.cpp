@@ -10,7 +10,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "shard/analysis/sedov_taylor.hpp"
 #include "shard/app/simulation.hpp"
@@ -22,28 +24,50 @@ using namespace shard;
 
 namespace {
 
-// Mean density of the particles with r (distance from the origin) in [lo, hi), split into those
-// within `axis_width` of the axis and those beyond `off_axis`.
+// Mean density of the particles with r (distance from the origin) in [lo, hi) whose distance
+// from the axis lies in [a, b).
+double strip_density(const verification::Run& run, double lo, double hi, double a, double b) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.r.size(); ++i) {
+    const double radial = run.x[i * 2];
+    if (run.r[i] >= lo && run.r[i] < hi && radial >= a && radial < b) {
+      sum += run.rho[i];
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+// The same split into the particles within `axis_width` of the axis and those beyond
+// `off_axis`.
 struct AxisSplit {
   double axis = 0.0, off = 0.0;
 };
 AxisSplit axis_split(const verification::Run& run, double lo, double hi, double axis_width,
                      double off_axis) {
-  double sa = 0.0, so = 0.0;
-  int na = 0, no = 0;
-  for (std::size_t i = 0; i < run.r.size(); ++i) {
-    if (run.r[i] < lo || run.r[i] >= hi)
-      continue;
-    const double radial = run.x[i * 2];
-    if (radial < axis_width) {
-      sa += run.rho[i];
-      ++na;
-    } else if (radial >= off_axis) {
-      so += run.rho[i];
-      ++no;
-    }
-  }
-  return {na > 0 ? sa / na : 0.0, no > 0 ? so / no : 0.0};
+  return {strip_density(run, lo, hi, 0.0, axis_width),
+          strip_density(run, lo, hi, off_axis, std::numeric_limits<double>::infinity())};
+}
+
+// The scatter of the axis measure itself: the density of 2 dx strips [c, c + 2) dx away from the
+// axis (c = 4, 6, ... while the strip ends within R / 2) relative to `off`, their mean and
+// standard deviation.
+struct StripScatter {
+  double mean = 0.0, deviation = 0.0;
+};
+StripScatter strip_scatter(const verification::Run& run, double lo, double hi, double dx,
+                           double radius, double off) {
+  std::vector<double> ratio;
+  for (int c = 4; (c + 2) * dx <= 0.5 * radius; c += 2)
+    ratio.push_back(strip_density(run, lo, hi, c * dx, (c + 2) * dx) / off - 1.0);
+  StripScatter out;
+  for (const double q : ratio)
+    out.mean += q / static_cast<double>(ratio.size());
+  for (const double q : ratio)
+    out.deviation += (q - out.mean) * (q - out.mean) / static_cast<double>(ratio.size());
+  out.deviation = std::sqrt(out.deviation);
+  return out;
 }
 
 struct SedovRZ {
@@ -60,11 +84,15 @@ SedovRZ sedov_rz() {
   out.exact = sedov.shock_radius(1.0, 1.0, run.summary.time); // the deposit is half of 1 J
   out.shock = verification::shock_radius_half_height(run, dx, 1.0);
   out.energy_error = run.summary.energy_error;
-  out.shell = axis_split(run, 0.85 * out.exact, 1.05 * out.exact, 2.0 * dx, 3.0 * dx);
+  const double lo = 0.85 * out.exact, hi = 1.05 * out.exact;
+  out.shell = axis_split(run, lo, hi, 2.0 * dx, 3.0 * dx);
+  const auto scatter = strip_scatter(run, lo, hi, dx, out.exact, out.shell.off);
   std::printf("[measured] Sedov r-z: shock radius %.4f, exact %.4f, error %+.2f%%; energy error "
-              "%.2e; shell density next to the axis %.4f, off it %.4f (%+.2f%%)\n",
+              "%.2e; shell density next to the axis %.4f, off it %.4f (%+.2f%%); 2 dx strips "
+              "away from the axis: %+.2f%% +- %.2f%%\n",
               out.shock, out.exact, 100.0 * (out.shock / out.exact - 1.0), out.energy_error,
-              out.shell.axis, out.shell.off, 100.0 * (out.shell.axis / out.shell.off - 1.0));
+              out.shell.axis, out.shell.off, 100.0 * (out.shell.axis / out.shell.off - 1.0),
+              100.0 * scatter.mean, 100.0 * scatter.deviation);
   return out;
 }
 
