@@ -21,8 +21,9 @@ namespace {
 struct SpallResult {
   double peak_velocity = 0.0;     // m/s, first maximum of the axis free-surface velocity
   double pullback_velocity = 0.0; // m/s, the minimum that follows it
-  double spall_depth = -1.0;      // m, z of the first fully damaged target particle near the axis
-  double damaged_fraction = 0.0;  // of the target's particles near the axis, fully damaged
+  // m, z of the first fully damaged target particle near the axis; -1 while there is none
+  double spall_depth = -1.0;
+  double damaged_fraction = 0.0; // of the target's particles near the axis, fully damaged
 };
 
 config::Config benchmark_deck(const std::string& name) {
@@ -82,10 +83,13 @@ double spall_strength(const SpallResult& r) {
 
 void report(const char* what, const SpallResult& r) {
   const double strength = spall_strength(r);
+  char depth[32] = "none";
+  if (r.spall_depth >= 0.0)
+    std::snprintf(depth, sizeof depth, "z = %.3f mm", r.spall_depth * 1e3);
   std::printf("[measured] %s: free surface on the axis peaks at %.1f m/s, pulls back to %.1f m/s "
-              "(spall strength 0.5 rho0 c0 du = %.2f GPa); first full damage at z = %.3f mm; fully "
+              "(spall strength 0.5 rho0 c0 du = %.2f GPa); first full damage: %s; fully "
               "damaged: %.1f%% of the target near the axis\n",
-              what, r.peak_velocity, r.pullback_velocity, strength / 1e9, r.spall_depth * 1e3,
+              what, r.peak_velocity, r.pullback_velocity, strength / 1e9, depth,
               100.0 * r.damaged_fraction);
 }
 
