@@ -7,6 +7,13 @@ target_compile_definitions(shard_unit_tests PRIVATE
                            SHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(shard_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# A test whose tool is not installed is registered all the same and reports itself skipped
+# (exit 77), naming what is missing, so that a missing optional tool shows in ctest's summary.
+function(shard_skipped_test name label reason)
+  add_test(NAME ${name} COMMAND sh -c "echo 'skipped: ${reason}'; exit 77")
+  set_tests_properties(${name} PROPERTIES LABELS ${label} SKIP_RETURN_CODE 77)
+endfunction()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)
 endif()
@@ -16,6 +23,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch/CMakeLists.txt)
   add_subdirectory(batch)
 endif()
+add_subdirectory(solver)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
   add_subdirectory(mpi)
 endif()

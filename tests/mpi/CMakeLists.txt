@@ -1,7 +1,8 @@
 # Tests that run under mpirun on several rank counts. mpirun is told to oversubscribe (the CI
-# machine may have fewer cores than ranks) and allowed to run as root.
+# machine may have fewer cores than ranks), to yield the core while it waits, and allowed to run
+# as root. PROCESSORS is the rank count (ctest runs a test wider than -j alone).
 set(SHARD_MPI_TEST_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-                               OMPI_MCA_rmaps_base_oversubscribe=1)
+                               OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1)
 
 # Particle output: HDF5 dumps, XDMF index, history.csv.
 add_executable(shard_mpi_io_tests mpi_test_main.cpp test_hdf5_dump.cpp test_xdmf_history.cpp)
@@ -10,7 +11,7 @@ foreach(ranks 1 2 3)
   add_test(NAME mpi_io_np${ranks}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                    ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_io_tests> ${MPIEXEC_POSTFLAGS})
-  set_tests_properties(mpi_io_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300
+  set_tests_properties(mpi_io_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS ${ranks}
                        ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
 endforeach()
 
@@ -21,7 +22,7 @@ foreach(ranks 1 2 3 4)
   add_test(NAME mpi_fragments_np${ranks}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                    ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_fragment_tests> ${MPIEXEC_POSTFLAGS})
-  set_tests_properties(mpi_fragments_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300
+  set_tests_properties(mpi_fragments_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS ${ranks}
                        ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
 endforeach()
 
@@ -32,7 +33,7 @@ set(SHARD_IO_SAMPLE_DIR ${CMAKE_CURRENT_BINARY_DIR}/io_sample)
 add_test(NAME mpi_io_sample
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe ${MPIEXEC_PREFLAGS}
                  $<TARGET_FILE:write_io_sample> ${MPIEXEC_POSTFLAGS} ${SHARD_IO_SAMPLE_DIR})
-set_tests_properties(mpi_io_sample PROPERTIES LABELS mpi TIMEOUT 300 FIXTURES_SETUP io_sample
+set_tests_properties(mpi_io_sample PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 3 FIXTURES_SETUP io_sample
                      ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
 
 # The plotting tool is for the system Python with h5py, numpy and matplotlib.
@@ -53,7 +54,9 @@ if(SHARD_SYSTEM_PYTHON AND NOT SHARD_PYTHON_MODULES_MISSING)
                    ${CMAKE_CURRENT_BINARY_DIR}/revolve_check)
   set_tests_properties(revolve_rz_dump PROPERTIES LABELS regression TIMEOUT 300)
 else()
-  message(STATUS "Python 3 with h5py, numpy and matplotlib not found: skipping mpi_io_sample_check")
+  set(reason "the system Python 3 with h5py, numpy and matplotlib is not installed")
+  shard_skipped_test(mpi_io_sample_check mpi "${reason}")
+  shard_skipped_test(revolve_rz_dump regression "${reason}")
 endif()
 
 # Where ParaView is installed, check that it really opens the XDMF index.
@@ -64,4 +67,6 @@ if(SHARD_PVPYTHON)
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py ${SHARD_IO_SAMPLE_DIR})
   set_tests_properties(mpi_io_sample_paraview PROPERTIES LABELS mpi TIMEOUT 300
                        FIXTURES_REQUIRED io_sample)
+else()
+  shard_skipped_test(mpi_io_sample_paraview mpi "pvpython not found (Debian package paraview)")
 endif()

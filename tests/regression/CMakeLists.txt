@@ -8,14 +8,28 @@ target_compile_definitions(shard_regression_tests PRIVATE SHARD_SOURCE_DIR="${PR
 gtest_discover_tests(shard_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression
                      TEST_FILTER "-RankIndependence.*:*Validation.*:Restart.*:FragmentOutput.*")
 
-# The same problems on several ranks must give the same answer as on one.
-set(SHARD_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+# The same problems on several ranks must give the same answer as on one. The one-rank
+# references are computed once, by rank_independence_reference, and read by every rank count.
+set(SHARD_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1)
+set(SHARD_RANK_REFERENCE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rank_reference)
+add_test(NAME rank_independence_reference
+         COMMAND $<TARGET_FILE:shard_regression_tests>
+                 --gtest_filter=RankIndependence.*:-RankIndependence.MigrationKeepsEveryParticleOnce)
+set_tests_properties(rank_independence_reference PROPERTIES LABELS "mpi"
+                     ENVIRONMENT SHARD_RANK_REFERENCE_DIR=${SHARD_RANK_REFERENCE_DIR}
+                     FIXTURES_SETUP rank_reference FIXTURES_REQUIRED rank_reference_dir)
+add_test(NAME rank_independence_reference_dir
+         COMMAND ${CMAKE_COMMAND} -E make_directory ${SHARD_RANK_REFERENCE_DIR})
+set_tests_properties(rank_independence_reference_dir PROPERTIES LABELS "mpi"
+                     FIXTURES_SETUP rank_reference_dir)
 foreach(np 2 3 4)
   add_test(NAME rank_independence_np${np}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
                    $<TARGET_FILE:shard_regression_tests> --gtest_filter=RankIndependence.*)
-  set_tests_properties(rank_independence_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${SHARD_MPI_ENV}"
-                       PROCESSORS 2)
+  set_tests_properties(rank_independence_np${np} PROPERTIES LABELS "mpi"
+                       ENVIRONMENT "${SHARD_MPI_ENV};SHARD_RANK_REFERENCE_DIR=${SHARD_RANK_REFERENCE_DIR}"
+                       PROCESSORS ${np} FIXTURES_REQUIRED rank_reference)
 endforeach()
 
 # Restarts are bit-for-bit on the same rank count, on one rank and on several.

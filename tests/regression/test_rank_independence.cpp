@@ -1,5 +1,6 @@
 // Domain decomposition: the same deck on 1, 2, 3 and 4 ranks gives the same answer to round-off
-// (positions, velocities, internal energies and densities agree to 1e-10 relative), every
+// (positions, velocities, internal energies, densities and damage agree to 1e-13 relative, 1e-10
+// for the spall run, where the flaw activations amplify the round-off), every
 // particle is kept exactly once through repartitions and migration, and degenerate
 // decompositions (more ranks than particles, ranks without particles) run correctly.
 // Run under mpirun with 2, 3 and 4 ranks.
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <string>
@@ -90,6 +92,80 @@ double max_abs(const std::map<std::int64_t, Row>& rows, double Row::*f) {
   return s;
 }
 
+// The one-rank reference of the running test: the file SHARD_RANK_REFERENCE_DIR/<test>.ref
+// when that variable names a folder. ctest's rank_independence_reference writes these files on
+// one rank; rank_independence_npN reads them, so that the reference is computed once and not,
+// on rank 0 alone while the other ranks wait, once per rank count.
+std::string reference_file() {
+  const char* dir = std::getenv("SHARD_RANK_REFERENCE_DIR");
+  if (dir == nullptr || *dir == '\0')
+    return {};
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(dir) + "/" + info->test_suite_name() + "." + info->name() + ".ref";
+}
+
+// The rows and the step count of a reference file: a count of rows, then per row the id, the
+// sizes of x, v and the flaws and the values; the step count last.
+void write_reference(const std::string& path, const std::map<std::int64_t, Row>& rows,
+                     std::int64_t steps) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr) << "cannot write " << path;
+  auto put = [&](const void* p, std::size_t bytes) { std::fwrite(p, 1, bytes, f); };
+  const auto n = static_cast<std::int64_t>(rows.size());
+  put(&n, sizeof n);
+  for (const auto& [id, r] : rows) {
+    const std::int64_t sizes[3] = {static_cast<std::int64_t>(r.x.size()),
+                                   static_cast<std::int64_t>(r.v.size()),
+                                   static_cast<std::int64_t>(r.flaws.size())};
+    put(&id, sizeof id);
+    put(sizes, sizeof sizes);
+    put(r.x.data(), r.x.size() * sizeof(double));
+    put(r.v.data(), r.v.size() * sizeof(double));
+    const double scalars[4] = {r.u, r.rho, r.m, r.damage};
+    put(scalars, sizeof scalars);
+    put(r.flaws.data(), r.flaws.size() * sizeof(double));
+  }
+  put(&steps, sizeof steps);
+  ASSERT_EQ(std::fclose(f), 0) << "cannot write " << path;
+}
+
+// Reads a reference file; false when there is none.
+bool read_reference(const std::string& path, std::map<std::int64_t, Row>& rows,
+                    std::int64_t& steps) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr)
+    return false;
+  bool ok = true;
+  auto get = [&](void* p, std::size_t bytes) { ok = ok && std::fread(p, 1, bytes, f) == bytes; };
+  std::int64_t n = 0;
+  get(&n, sizeof n);
+  for (std::int64_t k = 0; ok && k < n; ++k) {
+    std::int64_t id = 0, sizes[3] = {};
+    get(&id, sizeof id);
+    get(sizes, sizeof sizes);
+    if (!ok || sizes[0] > 3 || sizes[1] > 3 || sizes[2] < 0 || sizes[2] > 1000)
+      break;
+    Row r;
+    r.x.resize(static_cast<std::size_t>(sizes[0]));
+    r.v.resize(static_cast<std::size_t>(sizes[1]));
+    r.flaws.resize(static_cast<std::size_t>(sizes[2]));
+    get(r.x.data(), r.x.size() * sizeof(double));
+    get(r.v.data(), r.v.size() * sizeof(double));
+    double scalars[4] = {};
+    get(scalars, sizeof scalars);
+    r.u = scalars[0];
+    r.rho = scalars[1];
+    r.m = scalars[2];
+    r.damage = scalars[3];
+    get(r.flaws.data(), r.flaws.size() * sizeof(double));
+    rows[id] = r;
+  }
+  get(&steps, sizeof steps);
+  std::fclose(f);
+  EXPECT_TRUE(ok && static_cast<std::int64_t>(rows.size()) == n) << "damaged reference " << path;
+  return ok;
+}
+
 void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tolerance) {
   cfg.run.max_steps = steps;
   app::RunOptions opt;
@@ -98,15 +174,25 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
   app::Simulation world(cfg, MPI_COMM_WORLD, opt);
   const auto summary = world.run();
   const auto a = gather_by_id(world.store(), MPI_COMM_WORLD);
-  int rank = 0;
+  int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::string file = reference_file();
+  if (size == 1 && !file.empty()) { // this run is the reference
+    write_reference(file, a, summary.steps);
+    return;
+  }
   if (rank != 0)
     return;
-  app::Simulation alone(cfg, MPI_COMM_SELF, opt);
-  const auto single = alone.run();
-  const auto b = gather_by_id(alone.store(), MPI_COMM_SELF);
+  std::map<std::int64_t, Row> b;
+  std::int64_t single_steps = 0;
+  if (file.empty() || !read_reference(file, b, single_steps)) {
+    app::Simulation alone(cfg, MPI_COMM_SELF, opt);
+    single_steps = alone.run().steps;
+    b = gather_by_id(alone.store(), MPI_COMM_SELF);
+  }
   ASSERT_EQ(a.size(), b.size());
-  ASSERT_EQ(summary.steps, single.steps);
+  ASSERT_EQ(summary.steps, single_steps);
   double xscale = 0.0, vscale = 0.0;
   for (const auto& [id, r] : b) {
     for (double c : r.x)
@@ -129,8 +215,6 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
     eu = std::max(eu, std::abs(r.u - s.u) / uscale);
     er = std::max(er, std::abs(r.rho - s.rho) / rscale);
   }
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::printf("[measured] %s on %d ranks vs 1 after %lld steps: max relative difference x %.2e, "
               "v %.2e, u %.2e, rho %.2e; damage %.2e (largest damage %.3f); particles with other "
               "flaws %lld\n",
@@ -144,10 +228,16 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
   EXPECT_LT(er, tolerance);
 }
 
+// The agreement of the other runs, relative to each field's largest value: measured at most
+// 7e-15 on 2, 3 and 4 ranks (the order of the halo and ghost sums), so 1e-13.
+constexpr double round_off = 1e-13;
+
 } // namespace
 
 TEST(RankIndependence, SpallRZWithCagnouxGlennDamage) {
   // Through the onset and growth of the damage and the separation of the spall layer.
+  // Measured up to 1.6e-11 (damage) and 6e-12 (v) on 3 and 4 ranks: the flaw activations
+  // amplify the round-off of the summation order.
   compare_with_single_rank(verification::verification_deck("spall_rz"), 420, 1e-10);
 }
 
@@ -168,13 +258,13 @@ TEST(RankIndependence, GradyKippFlawsAndDamage3D) {
   cfg.materials[0].damage.grady_kipp.weibull_k = 8e15;
   cfg.materials[0].damage.grady_kipp.flaw_density = 1e18;
   cfg.materials[0].damage.grady_kipp.max_flaws = 50;
-  compare_with_single_rank(cfg, 60, 1e-10);
+  compare_with_single_rank(cfg, 60, round_off);
 }
 
 TEST(RankIndependence, Sedov3D) {
   auto cfg = verification::verification_deck("sedov_3d");
   cfg.bodies[0].spacing = 0.03;
-  compare_with_single_rank(cfg, 100, 1e-10);
+  compare_with_single_rank(cfg, 100, round_off);
 }
 
 TEST(RankIndependence, Noh2DWithXsphAndContinuity) {
@@ -183,7 +273,7 @@ TEST(RankIndependence, Noh2DWithXsphAndContinuity) {
   cfg.sph.xsph = 0.5;
   cfg.sph.density = config::DensityMethod::continuity;
   cfg.sph.viscosity.balsara = true;
-  compare_with_single_rank(cfg, 100, 1e-10);
+  compare_with_single_rank(cfg, 100, round_off);
 }
 
 // The spherical Noh octant with the viscosity's limited reconstruction: the velocity gradients
@@ -192,7 +282,7 @@ TEST(RankIndependence, Noh3DWithLimitedReconstruction) {
   auto cfg = verification::verification_deck("noh_3d");
   ASSERT_TRUE(cfg.sph.viscosity.limited_reconstruction);
   cfg.bodies[0].spacing = 0.05;
-  compare_with_single_rank(cfg, 60, 1e-10);
+  compare_with_single_rank(cfg, 60, round_off);
 }
 
 // A 3D impact with strength: a Johnson-Cook copper sphere hits an elastic-plastic steel plate
@@ -246,7 +336,7 @@ normal = [0.0, 1.0, 0.0]
 }
 
 TEST(RankIndependence, ElasticPlasticImpact3D) {
-  compare_with_single_rank(impact3d(""), 100, 1e-10);
+  compare_with_single_rank(impact3d(""), 100, round_off);
 }
 
 // The same with penalty contact and friction between the sphere and the plate: the contact
@@ -254,7 +344,7 @@ TEST(RankIndependence, ElasticPlasticImpact3D) {
 TEST(RankIndependence, ElasticPlasticImpact3DWithContact) {
   auto cfg = impact3d("\n[contact]\nfriction = 0.2\n");
   cfg.run.title = "3D elastic-plastic impact with contact";
-  compare_with_single_rank(cfg, 100, 1e-10);
+  compare_with_single_rank(cfg, 100, round_off);
 }
 
 TEST(RankIndependence, PeriodicBoxAcrossRanks) {
@@ -302,7 +392,7 @@ point = [0.0, 0.0, 1.0]
 normal = [0.0, 0.0, -1.0]
 )",
                                 "periodic.toml");
-  compare_with_single_rank(cfg, 60, 1e-10);
+  compare_with_single_rank(cfg, 60, round_off);
 }
 
 // A periodic shear flow, v_x = sin(2 pi y): each rank's particles are smeared along x across
@@ -368,11 +458,14 @@ max = 1.0
   if (size > 2) {
     EXPECT_GE(summary.repartitions, 2) << "the shear should force repartitions";
   }
-  std::printf("[measured] periodic shear on %d ranks: %zu particles kept, %lld steps, "
-              "%ld repartitions, %ld list builds, mass error %.1e, momentum error %.1e\n",
-              size, after.size(), static_cast<long long>(summary.steps), summary.repartitions,
-              summary.neighbour_builds, std::abs(m1 - m0) / m0,
-              std::hypot(p1[0] - p0[0], p1[1] - p0[1]) / scale);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("[measured] periodic shear on %d ranks: %zu particles kept, %lld steps, "
+                "%ld repartitions, %ld list builds, mass error %.1e, momentum error %.1e\n",
+                size, after.size(), static_cast<long long>(summary.steps), summary.repartitions,
+                summary.neighbour_builds, std::abs(m1 - m0) / m0,
+                std::hypot(p1[0] - p0[0], p1[1] - p0[1]) / scale);
 }
 
 // More ranks than particles: some ranks own nothing, the run must still be correct.
@@ -393,5 +486,5 @@ velocity = [1.0]
 internal_energy = 1.0
 )",
                                 "tiny.toml");
-  compare_with_single_rank(cfg, 20, 1e-10);
+  compare_with_single_rank(cfg, 20, round_off);
 }
