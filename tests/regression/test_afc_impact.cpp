@@ -71,7 +71,9 @@ TEST(AfcImpact, FspPerforatesTheAshcretePanel) {
               "largest compaction mu_max = %.4f; %g fully damaged concrete particles\n",
               r.fsp_velocity, r.lowest_pressure, -t_max, r.largest_compaction, r.fully_damaged);
   EXPECT_NEAR(r.fsp_velocity / 829.0, 1.0, 0.05);
-  EXPECT_GE(r.lowest_pressure, -t_max * (1.0 + 1e-12));
+  EXPECT_NEAR(r.fsp_velocity / 829.0, 1.0, 0.02);       // measured +0.2% (2026-12); 10x
+  EXPECT_GE(r.lowest_pressure, -t_max * (1.0 + 1e-12)); // the tension cut-off, to round-off
+  // The panel crushes (mu_max 0.62 measured, mu_crush 0.0068) and fails (1244 particles at D = 1).
   EXPECT_GT(r.largest_compaction, cfg.materials[1].eos.afc.mu_crush);
   EXPECT_GT(r.fully_damaged, 0.0);
 }
@@ -105,6 +107,6 @@ TEST(AfcImpact, ThreeDAgreesWithRZ) {
   const auto b = run_impact(d3, 2);
   std::printf("[measured] FSP velocity at 4 us: r-z %.1f m/s, 3D %.1f m/s (%+.2f%%)\n",
               a.fsp_velocity, b.fsp_velocity, 100.0 * (b.fsp_velocity / a.fsp_velocity - 1.0));
-  EXPECT_NEAR(b.fsp_velocity / a.fsp_velocity, 1.0, 0.03);
+  EXPECT_NEAR(b.fsp_velocity / a.fsp_velocity, 1.0, 0.03); // measured +0.72% (2026-12)
   EXPECT_GE(b.lowest_pressure, -d3.materials[1].eos.afc.t_max * (1.0 + 1e-12));
 }

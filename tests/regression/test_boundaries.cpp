@@ -73,8 +73,10 @@ velocity = [1.0]
               "%.1e, sigma_xx behind %.4g MPa (-rho0 c_L v = %.4g MPa)\n",
               clamped, worst, 1e-6 * behind, -1e-6 * 8930.0 * cl);
   EXPECT_EQ(clamped, 10);
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, 1e-12); // prescribed exactly: round-off, measured 1.9e-14 (2026-12)
+  // The acoustic jump within 2%, the elastic wave's criterion; measured -0.034% (2026-12), 10x.
   EXPECT_NEAR(behind / (-8930.0 * cl * 1.0), 1.0, 0.02);
+  EXPECT_NEAR(behind / (-8930.0 * cl * 1.0), 1.0, 5e-3);
 }
 
 TEST(Boundaries, ActiveBoxAndVelocityCutOffMakeFreeFlyers) {
@@ -168,7 +170,12 @@ friction = )") +
                 "%.4f, energy error %.2e\n",
                 f, dpn, dpt, -dpt / dpn, run.summary.energy_error);
     EXPECT_GT(dpn, 0.5 * -n0); // the wall pushed the block back
+    // Coulomb's law within 2% of mu (measured 0.3%, 2026-12); without friction the wall's force
+    // is normal and Delta p_t is round-off (measured 7e-16 of the initial 1.8 kg m/s).
     EXPECT_NEAR(-dpt / dpn, f, 0.02 * mu);
-    EXPECT_LT(run.summary.energy_error, 1e-3);
+    if (f == 0.0) {
+      EXPECT_LT(std::abs(dpt), 1e-12 * t0);
+    }
+    EXPECT_LT(run.summary.energy_error, 1e-4); // measured 7.3e-6 (2026-12); 10x
   }
 }

@@ -56,6 +56,6 @@ max = 0.5
   std::printf("[measured] periodic blast: %lld steps, momentum error %.2e, energy error %.2e\n",
               static_cast<long long>(run.summary.steps), run.summary.momentum_error,
               run.summary.energy_error);
-  EXPECT_LT(run.summary.momentum_error, 1e-12);
-  EXPECT_LT(run.summary.energy_error, 1e-3);
+  EXPECT_LT(run.summary.momentum_error, 1e-12); // round-off: measured 4.7e-14 (2026-12)
+  EXPECT_LT(run.summary.energy_error, 1e-3);    // time integration: measured 1.9e-4 (2026-12)
 }

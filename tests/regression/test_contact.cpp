@@ -92,16 +92,17 @@ TEST(Contact, BlocksBounceApartOnlyWithContact) {
   const auto apart =
       verification::run(config::parse_deck(blocks(0.0, "[contact]\nstiffness = 1.0"), "c.toml"));
   const auto j = outcome(joined, m), c = outcome(apart, m);
-  std::printf("[measured] contact: without, block velocities %.2f / %.2f m/s, gap %.2f dx; with, "
-              "%.2f / %.2f m/s, gap %.2f dx, momentum %.1e, energy error %.2e\n",
-              j.v_left, j.v_right, j.gap / 1e-4, c.v_left, c.v_right, c.gap / 1e-4, c.px,
-              apart.summary.energy_error);
+  // Joined, the blocks vibrate as one body: their mean velocities at the end are a phase of the
+  // vibration, and are not reported.
+  std::printf("[measured] contact: without, gap %.2f dx; with, block velocities %.2f / %.2f m/s, "
+              "gap %.2f dx, momentum %.1e, energy error %.2e\n",
+              j.gap / 1e-4, c.v_left, c.v_right, c.gap / 1e-4, c.px, apart.summary.energy_error);
   EXPECT_LT(j.gap, 1.05e-4); // joined: the interface stays at the lattice spacing
   EXPECT_LT(c.v_left, -5.0); // rebound: velocities reversed
   EXPECT_GT(c.v_right, 5.0);
   EXPECT_GT(c.gap, 1.2e-4);         // separating
-  EXPECT_LT(std::abs(c.px), 1e-12); // pair forces are equal and opposite
-  EXPECT_LT(apart.summary.energy_error, 1e-2);
+  EXPECT_LT(std::abs(c.px), 1e-12); // pair forces are equal and opposite (measured 2e-16 kg m/s)
+  EXPECT_LT(apart.summary.energy_error, 1e-2); // measured 5.0e-3 (2026-12)
 }
 
 TEST(Contact, FrictionIsMuTimesTheNormalImpulse) {
@@ -115,6 +116,6 @@ TEST(Contact, FrictionIsMuTimesTheNormalImpulse) {
   std::printf("[measured] contact friction %.2f: Delta p_n %.4g, Delta p_t %.4g kg m/s, ratio "
               "%.4f\n",
               mu, dpn, dpt, dpt / dpn);
-  // Within 5%: the interface normal tilts at the blocks' corners.
+  // Within 5%: the interface normal tilts at the blocks' corners (measured -4.1%, 2026-12).
   EXPECT_NEAR(dpt / dpn, mu, 0.05 * mu);
 }

@@ -1,15 +1,16 @@
 // The axisymmetric (2d-cylindrical) geometry: the velocity gradient with its hoop component is
 // exact for a uniform radial and axial compression (with the gradient correction), at the axis
 // too, and the continuity rate rho (2a + b) holds next to the axis as well as inside; a
-// uniaxial-strain piston carries the same stress on the axis as one to three rows off it and
-// next to its confining wall as inside it, and the HEL of the 1D problem; the Taylor bar in r-z
-// ends with the 3D bar's length within 2%.
+// uniaxial-strain piston carries the same stress on the axis as one to three rows off it in its
+// elastic precursor (behind the plastic shock the axis row lags), next to its confining wall as
+// inside it, and the HEL of the 1D problem; the Taylor bar in r-z ends with the 3D bar's length
+// within 2%.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
+#include <tuple>
 
 #include "shard/config/deck.hpp"
 #include "shard/material/strength/symmetric_tensor.hpp"
@@ -64,7 +65,9 @@ spacing = 2.5e-4
   std::printf("[measured] RZ patch: stress rate error %.1e (all particles); continuity rate "
               "error %.1e next to the axis, %.1e inside\n",
               worst_rate, worst_axis, worst_inside);
-  EXPECT_LT(worst_rate, 1e-9);
+  EXPECT_LT(worst_rate, 1e-12); // exact: round-off, measured 1.5e-14 (2026-12)
+  // The lattice's kernel-moment error of the uncorrected continuity sum: measured 1.6e-3 next to
+  // the axis and inside (2026-12).
   EXPECT_LT(worst_axis, 1e-2);
   EXPECT_LT(worst_inside, 1e-2);
 }
@@ -97,11 +100,24 @@ TEST(Cylindrical, PistonOnTheAxisMatchesOffTheAxis) {
               "%.4f GPa (%+.2f%%), HEL %.4f GPa (%+.2f%%)\n",
               -1e-9 * axis, -1e-9 * off, 100.0 * (axis / off - 1.0), 1e-9 * hel,
               100.0 * (-off / hel - 1.0));
+  // The axis criterion, 5%, and the HEL of the 1D problem within 3% (measured -1.15%, 2026-12).
   EXPECT_NEAR(axis / off, 1.0, 0.05);
+  EXPECT_NEAR(axis / off, 1.0, 0.01); // measured -0.12% (2026-12); 10x
   EXPECT_NEAR(-off / hel, 1.0, 0.03);
+  // Behind the plastic shock the axis row lags its neighbours: the r-z axis needs more viscosity
+  // in a shock than the plane does (+0.2% with alpha = 0.6, beta = 2). Measured -8.4% (2026-12);
+  // the bound catches it growing.
+  const double axis_shock = column(0.0, dx, 20e-3, 30e-3);
+  const double off_shock = column(dx, 4.0 * dx, 20e-3, 30e-3);
+  std::printf("[measured] RZ piston, 20-30 mm behind the precursor: sigma_zz on the axis %.4f GPa, "
+              "rows 1-3 %.4f GPa (%+.2f%%)\n",
+              -1e-9 * axis_shock, -1e-9 * off_shock, 100.0 * (axis_shock / off_shock - 1.0));
+  EXPECT_NEAR(axis_shock / off_shock, 1.0, 0.1);
   // The column next to the confining wall against the three inside it, in the precursor and
-  // behind the plastic shock.
-  for (const auto& [near, far] : {std::pair{2e-3, 4e-3}, std::pair{20e-3, 30e-3}}) {
+  // behind the plastic shock: within 5%, the axis criterion, and within 10x the measured
+  // differences (2026-12), -0.004% and -0.03%.
+  for (const auto& [near, far, tight] :
+       {std::tuple{2e-3, 4e-3, 5e-4}, std::tuple{20e-3, 30e-3, 3e-3}}) {
     const double at_wall = column(wall - dx, wall, near, far);
     const double inside = column(wall - 4.0 * dx, wall - dx, near, far);
     std::printf("[measured] RZ piston, %.0f-%.0f mm behind the precursor: sigma_zz next to the "
@@ -109,6 +125,7 @@ TEST(Cylindrical, PistonOnTheAxisMatchesOffTheAxis) {
                 1e3 * near, 1e3 * far, -1e-9 * at_wall, -1e-9 * inside,
                 100.0 * (at_wall / inside - 1.0));
     EXPECT_NEAR(at_wall / inside, 1.0, 0.05);
+    EXPECT_NEAR(at_wall / inside, 1.0, tight);
   }
 }
 
@@ -130,5 +147,8 @@ TEST(Cylindrical, TaylorBarMatchesThreeD) {
   const double l2 = length(verification::run(rz), dx);
   std::printf("[measured] Taylor bar, 10 across: r-z %.2f mm, 3D %.2f mm (%+.2f%%)\n", 1e3 * l2,
               1e3 * l3, 100.0 * (l2 / l3 - 1.0));
+  // Within 2%, the r-z criterion, set by the resolution study: measured -0.0013% here (2026-12),
+  // but -0.3% and +1.4% at 15 and 20 across (run by hand), so the agreement at 10 across is
+  // partly chance and a tighter bound would not measure the geometry.
   EXPECT_NEAR(l2 / l3, 1.0, 0.02);
 }

@@ -73,6 +73,7 @@ StripScatter strip_scatter(const verification::Run& run, double lo, double hi, d
 struct SedovRZ {
   double shock = 0.0, exact = 0.0, energy_error = 0.0;
   AxisSplit shell;
+  StripScatter strips;
 };
 
 // The blast of sedov_rz.toml, at the deck's spacing or at `spacing` (m).
@@ -89,13 +90,13 @@ SedovRZ sedov_rz(double spacing = 0.0) {
   out.energy_error = run.summary.energy_error;
   const double lo = 0.85 * out.exact, hi = 1.05 * out.exact;
   out.shell = axis_split(run, lo, hi, 2.0 * dx, 3.0 * dx);
-  const auto scatter = strip_scatter(run, lo, hi, dx, out.exact, out.shell.off);
+  out.strips = strip_scatter(run, lo, hi, dx, out.exact, out.shell.off);
   std::printf("[measured] Sedov r-z: shock radius %.4f, exact %.4f, error %+.2f%%; energy error "
               "%.2e; shell density next to the axis %.4f, off it %.4f (%+.2f%%); 2 dx strips "
               "away from the axis: %+.2f%% +- %.2f%%\n",
               out.shock, out.exact, 100.0 * (out.shock / out.exact - 1.0), out.energy_error,
               out.shell.axis, out.shell.off, 100.0 * (out.shell.axis / out.shell.off - 1.0),
-              100.0 * scatter.mean, 100.0 * scatter.deviation);
+              100.0 * out.strips.mean, 100.0 * out.strips.deviation);
   return out;
 }
 
@@ -103,8 +104,16 @@ SedovRZ sedov_rz(double spacing = 0.0) {
 
 TEST(CylindricalGas, SedovShockRadiusAndEnergy) {
   const auto r = sedov_rz();
+  // The criteria of the 2D and 3D blasts: measured +1.65% and 2.9e-4 (2026-12).
   EXPECT_NEAR(r.shock / r.exact, 1.0, 0.03);
   EXPECT_LT(std::abs(r.energy_error), 1e-3);
+  // The axis criterion (5%) needs a finer lattice (CylindricalGasValidation.SedovAxis). Here the
+  // shell next to the axis is measured at -5.6% (2026-12), and the same measure on strips away
+  // from the axis, which carry no axis artefact, at -2.5% +- 2.0%: these within the criterion's
+  // 5%, and the axis strip within 10%, catch an axis artefact growing.
+  EXPECT_NEAR(r.shell.axis / r.shell.off, 1.0, 0.10);
+  EXPECT_LT(std::abs(r.strips.mean), 0.05);
+  EXPECT_LT(r.strips.deviation, 0.05);
 }
 
 // The axis criterion at dx = 0.0025 (57,600 particles), where the same measure on 2 dx strips away
@@ -114,6 +123,11 @@ TEST(CylindricalGasValidation, SedovAxis) {
   const auto r = sedov_rz(0.0025);
   EXPECT_NEAR(r.shock / r.exact, 1.0, 0.03);
   EXPECT_NEAR(r.shell.axis / r.shell.off, 1.0, 0.05);
+  // The measure resolves the criterion: on the strips away from the axis its bias and scatter
+  // stay within half the tolerance (measured -1.1% +- 0.8%, 2026-12).
+  EXPECT_LT(std::abs(r.strips.mean), 0.025);
+  EXPECT_LT(r.strips.deviation, 0.025);
+  EXPECT_LT(std::abs(r.energy_error), 1e-3); // measured 1.0e-4 (2026-12); 10x
 }
 
 // The semi-discrete energy balance sum_i m_i (v_i . a_i + du_i/dt) of a hot gas sphere on the
@@ -163,8 +177,8 @@ internal_energy = 1.0
   std::printf("[measured] r-z energy balance sum m (v.a + du/dt) / sum m |v.a|: %.1e with the "
               "axis energy correction, %.1e without\n",
               with, without);
-  EXPECT_LT(std::abs(with), 1e-12);
-  EXPECT_GT(std::abs(without), 1e-4);
+  EXPECT_LT(std::abs(with), 1e-12);   // round-off: measured 3e-17 (2026-12)
+  EXPECT_GT(std::abs(without), 1e-4); // the truncation error: measured 7.8e-4 (2026-12)
 }
 
 // A cylindrical implosion onto the axis, v = (-1, 0), with a weak viscosity. With the pair terms
@@ -217,10 +231,15 @@ max = 0.1
   } catch (const integrate::PhysicsFailure& e) {
     out.failure = e.what();
   }
-  std::printf("[measured] r-z implosion, alpha = %.1f, beta = %.1f, %s the axis energy "
-              "correction: %s (energy error %.1e)\n",
-              alpha, beta, corrected ? "with" : "without",
-              out.failure.empty() ? "reached its end" : out.failure.c_str(), out.energy_error);
+  // A failed run has no energy error to report.
+  if (out.failure.empty())
+    std::printf("[measured] r-z implosion, alpha = %.1f, beta = %.1f, %s the axis energy "
+                "correction: reached its end (energy error %.1e)\n",
+                alpha, beta, corrected ? "with" : "without", out.energy_error);
+  else
+    std::printf("[measured] r-z implosion, alpha = %.1f, beta = %.1f, %s the axis energy "
+                "correction: %s\n",
+                alpha, beta, corrected ? "with" : "without", out.failure.c_str());
   return out;
 }
 
@@ -229,7 +248,7 @@ max = 0.1
 TEST(CylindricalGas, AWeakViscosityImplosionOntoTheAxisRunsToTheEnd) {
   const auto run = implosion(true, 0.5, 1.0);
   EXPECT_EQ(run.failure, "");
-  EXPECT_LT(std::abs(run.energy_error), 1e-3);
+  EXPECT_LT(std::abs(run.energy_error), 1e-3); // measured 2.2e-4 (2026-12)
 }
 
 TEST(CylindricalGas, ACollapsingTimeStepStopsTheRun) {
@@ -247,6 +266,9 @@ TEST(CylindricalGas, NohPlateauAndAxis) {
               "within 2 dx of the axis %.3f (%+.2f%% of off-axis); energy error %.2e\n",
               plateau.off, 100.0 * (plateau.off / 64.0 - 1.0), plateau.axis,
               100.0 * (plateau.axis / plateau.off - 1.0), run.summary.energy_error);
+  // The plateau criterion of the Noh problems and the axis criterion: measured -4.58% and +3.20%
+  // (2026-12).
   EXPECT_NEAR(plateau.off / 64.0, 1.0, 0.05);
   EXPECT_NEAR(plateau.axis / plateau.off, 1.0, 0.05);
+  EXPECT_LT(std::abs(run.summary.energy_error), 3e-4); // measured 2.9e-5 (2026-12); 10x
 }

@@ -2,7 +2,7 @@
 // wall (the piston frame). The elastic precursor and the plastic shock must be where the jump
 // conditions put them (analysis::elastic_plastic_piston), within 2 smoothing lengths, and the
 // stress on the precursor plateau must be the HEL Y0 (1 - nu)/(1 - 2 nu) within 3%. Energy
-// (kinetic + internal, which holds the plastic work) is conserved to 1e-3.
+// (kinetic + internal, which holds the plastic work) is conserved to the time integration error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,8 +45,9 @@ TEST(ElasticPlasticPiston, CopperFrontsAndHel) {
               "%.4f GPa (%+.2f%%), jump-condition HEL %.4f GPa; energy error %.2e\n",
               1e-9 * plateau, 1e-9 * hel, 100.0 * (plateau / hel - 1.0), 1e-9 * ref.hel,
               run.summary.energy_error);
+  // The criteria; measured +1.24 h, -1.49 h and +0.46% (2026-12).
   EXPECT_NEAR(e_measured, x_elastic, 2.0 * h);
   EXPECT_NEAR(p_measured, x_plastic, 2.0 * h);
   EXPECT_NEAR(plateau / hel, 1.0, 0.03);
-  EXPECT_LT(run.summary.energy_error, 1e-3);
+  EXPECT_LT(run.summary.energy_error, 2e-4); // measured 1.2e-5 (2026-12); 10x
 }

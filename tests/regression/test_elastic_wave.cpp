@@ -3,7 +3,7 @@
 // front speed is c_L - v). The speed is measured between two times so that the start-up at the
 // wall and the width of the front cancel: within 1% of c_L. Behind the front the stress is
 // sigma_xx = -rho0 c_L v (within 2%), and the total energy (kinetic, internal and elastic, all
-// in u) is conserved to 1e-3.
+// in u) is conserved to the time integration error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,7 +35,15 @@ TEST(ElasticWave, LongitudinalSpeed) {
               "error %+.2f%%; energy error %.2e\n",
               1e-6 * s_behind, 1e-6 * sigma, 100.0 * (s_behind / sigma - 1.0),
               late.summary.energy_error);
+  // The criteria, and 10x the measured errors (2026-12): speed -0.033%, stress -2.0e-6.
   EXPECT_NEAR(speed / cl, 1.0, 0.01);
+  EXPECT_NEAR(speed / cl, 1.0, 3e-3);
   EXPECT_NEAR(s_behind / sigma, 1.0, 0.02);
-  EXPECT_LT(late.summary.energy_error, 1e-3);
+  EXPECT_NEAR(s_behind / sigma, 1.0, 2e-5);
+  // The fronts at (c_L - v) t, but for the start-up at the wall: measured -0.06 h and -0.10 h
+  // (2026-12); 10x.
+  const double h = cfg.sph.h_over_dx * cfg.bodies[0].spacing;
+  EXPECT_NEAR(x1, (cl - v) * early.summary.time, h);
+  EXPECT_NEAR(x2, (cl - v) * t2, h);
+  EXPECT_LT(late.summary.energy_error, 3e-4); // measured 2.0e-5 (2026-12); 10x
 }

@@ -74,7 +74,7 @@ TEST(GradyKippBar, FractureStressGrowsWithStrainRateAsTheTheoryPredicts) {
   const double slope = sxy / sxx, expected = 3.0 / (1.5 + 3.0);
   std::printf("[measured] Grady-Kipp bar: slope %.4f, theory %.4f (%+.1f%%)\n", slope, expected,
               100.0 * (slope / expected - 1.0));
-  EXPECT_NEAR(slope / expected, 1.0, 0.10);
+  EXPECT_NEAR(slope / expected, 1.0, 0.10); // measured +1.7% (2026-12)
   // A fully damaged particle carries no tension.
   std::printf("[measured] largest tension in a fully damaged particle: %.3e Pa\n", damaged_tension);
   EXPECT_LE(damaged_tension, 0.0);
@@ -108,9 +108,9 @@ TEST(Spall1D, SpallPlaneFormsWhereTheReleaseWavesCross) {
               "x = %.4f mm, t = %.4f us (releases cross at 4 mm, %.4f us; h = %.3f mm)\n",
               onset_x * 1e3, onset_t * 1e6, full_x * 1e3, full_t * 1e6, 8e-3 / c_L * 1e6, h * 1e3);
   ASSERT_GT(full_t, 0.0) << "the target did not spall";
-  EXPECT_NEAR(onset_x, 4e-3, 2.0 * h);
-  EXPECT_NEAR(full_x, 4e-3, 2.0 * h);
-  EXPECT_GT(onset_t, 8e-3 / c_L); // no damage before the releases meet
+  EXPECT_NEAR(onset_x, 4e-3, 2.0 * h); // measured -1.2 h (2026-12)
+  EXPECT_NEAR(full_x, 4e-3, 2.0 * h);  // measured -1.7 h
+  EXPECT_GT(onset_t, 8e-3 / c_L);      // no damage before the releases meet
   EXPECT_LE(damaged_tension, 0.0);
 }
 
@@ -144,8 +144,8 @@ TEST(Spall1D, SmoothingLengthSeparationShrinksTheDamagedParticles) {
   std::printf("[measured] smoothing-length separation: h / h(rho) of fully damaged particles "
               "within %.1e of 0.8; first full damage at %.4f mm\n",
               worst, full_x * 1e3);
-  EXPECT_LT(worst, 1e-2);
-  EXPECT_NEAR(full_x, 4e-3, 2.0 * cfg.sph.h_over_dx * cfg.bodies[1].spacing);
+  EXPECT_LT(worst, 5e-4); // measured 5.0e-5 (2026-12); 10x
+  EXPECT_NEAR(full_x, 4e-3, 2.0 * cfg.sph.h_over_dx * cfg.bodies[1].spacing); // measured +1.4 h
 }
 
 namespace {
@@ -228,6 +228,8 @@ TEST(SpallRZ, AxisCarriesTheSameSolutionAsTheRowsOffIt) {
               "%.4f vs %.4f mm\n",
               100.0 * worst_p, 100.0 * worst_v, thickness[0] * 1e3, rows_thickness * 1e3,
               100.0 * (thickness[0] / rows_thickness - 1.0), centre[0] * 1e3, rows_centre * 1e3);
+  // The axis criterion, 5%, and the spall plane's; measured (2026-12) 2.51%, 1.08% and +0.57%,
+  // the centres -0.27 h and -0.20 h.
   EXPECT_TRUE(checks.empty());
   EXPECT_LT(worst_p, 0.05);
   EXPECT_LT(worst_v, 0.05);

@@ -196,7 +196,7 @@ TEST(FragmentOutput, TablesOfTwoBoxesAtTheEnd) {
     std::printf("[measured] centres of mass of the two boxes after 5 steps: largest offset %.1e m "
                 "from the box centres\n",
                 worst_offset);
-    EXPECT_LT(worst_offset, 1e-9);
+    EXPECT_LT(worst_offset, 1e-12 * dx); // at rest: round-off, measured 1.7e-18 m (2026-12)
 
     const fs::path h5 = out / "boxes_fragments.h5";
     ASSERT_TRUE(fs::exists(h5));

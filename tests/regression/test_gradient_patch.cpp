@@ -83,7 +83,7 @@ TEST(GradientPatch, CorrectedGradientIsExactEverywhere) {
   std::printf("[measured] gradient patch: corrected max error %.1e (interior %.1e); standard "
               "interior %.1e, at the surface %.1e\n",
               corrected.surface, corrected.interior, standard.interior, standard.surface);
-  EXPECT_LT(corrected.surface, 1e-10);
-  EXPECT_LT(standard.interior, 1e-2);
-  EXPECT_GT(standard.surface, 0.1); // the free surface's missing neighbours
+  EXPECT_LT(corrected.surface, 1e-12); // round-off: measured 7.6e-16 (2026-12)
+  EXPECT_LT(standard.interior, 5e-3);  // the kernel moments: measured 3.3e-4 (2026-12); 10x
+  EXPECT_GT(standard.surface, 0.1);    // the free surface's missing neighbours: measured 0.40
 }

@@ -21,6 +21,7 @@ void check_noh(const config::Config& cfg, const std::string& deck, int dim, doub
   const double rho = verification::mean_in(run, run.rho, lo, hi);
   std::printf("[measured] %s: mean density in [%g, %g) = %.4f, plateau %g, error %+.2f%%\n",
               deck.c_str(), lo, hi, rho, plateau, 100.0 * (rho / plateau - 1.0));
+  // The plateau criterion; measured -1.08%, -4.48% and, at a 64^3 octant, -3.84% (2026-12).
   EXPECT_NEAR(rho / plateau, 1.0, 0.05)
       << deck << ": mean density " << rho << " in [" << lo << ", " << hi << ")";
 }
@@ -70,6 +71,7 @@ TEST(Noh, SphericalInflowIsNotPreheated) {
   std::printf("[measured] noh_3d inflow in [0.15, 0.45) at t = 0.3, shell means: largest u "
               "%.3e J/kg (post-shock 0.5), largest density error %.2f%%\n",
               u_max, 100.0 * rho_error);
+  // The criteria; measured 3.0e-4 J/kg and 0.85% (2026-12).
   EXPECT_LT(u_max, 5e-4);
   EXPECT_LT(rho_error, 0.02);
 }

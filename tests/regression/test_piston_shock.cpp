@@ -43,6 +43,13 @@ TEST(PistonShock, CopperUsUp) {
   std::printf("[measured] piston_copper: plateau pressure %.4g GPa, rho0 Us up = %.4g GPa, "
               "error %+.2f%%\n",
               1e-9 * p, 1e-9 * p_h, 100.0 * (p / p_h - 1.0));
+  // The criteria, and 10x the measured errors (2026-12): speed -0.026%, pressure -3.6e-6.
   EXPECT_NEAR(speed / (us - up), 1.0, 0.02);
+  EXPECT_NEAR(speed / (us - up), 1.0, 3e-3);
   EXPECT_NEAR(p / p_h, 1.0, 0.02);
+  EXPECT_NEAR(p / p_h, 1.0, 5e-5);
+  // The shock at (Us - up) t but for the start-up at the wall: measured +0.06 h and +0.03 h
+  // (2026-12); 10x.
+  EXPECT_NEAR(x1, (us - up) * t1, h);
+  EXPECT_NEAR(x2, (us - up) * t2, h);
 }

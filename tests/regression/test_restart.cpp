@@ -168,7 +168,7 @@ void check_restart(config::Config cfg, const std::string& dir, std::int64_t ever
     std::printf("[measured] %s: restart on 1 rank from a %d-rank checkpoint: largest difference "
                 "in x, v %.1e (relative to the body size and the impact speed)\n",
                 cfg.run.title.c_str(), size, worst);
-    EXPECT_LT(worst, 1e-10);
+    EXPECT_LT(worst, 1e-12); // round-off: measured 1.3e-14 and 7.1e-16 on 2 ranks (2026-12)
   }
 }
 

@@ -1,9 +1,10 @@
 // Colliding rubber rings (Gray, Monaghan & Swift 2001): two elastic rings collide, flatten and
 // bounce apart. With artificial stress they must come out whole: each ring one connected piece
 // (particles linked when closer than 1.5 dx), no particle pair closer than 0.5 dx (no
-// clumping), moving apart, with the total energy within 1%. Without artificial stress the same
-// run shows the tensile instability: the rings tear, which the test records (more than one
-// piece per ring), so that a change that hides the instability is noticed too.
+// clumping), moving apart, with the total energy conserved. Without artificial stress the same
+// run shows the tensile instability: the rings tear and clump, which the test records (more than
+// one piece per ring, pairs closer than 0.5 dx), so that a change that hides the instability is
+// noticed too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -90,7 +91,7 @@ TEST(RubberRings, ArtificialStressKeepsThemWhole) {
   EXPECT_LT(r.vx[0], 0.0); // bounced: the left ring now moves left
   EXPECT_GT(r.vx[1], 0.0);
   EXPECT_GT(r.gap, 2.0 * dx);
-  EXPECT_LT(run.summary.energy_error, 1e-2);
+  EXPECT_LT(run.summary.energy_error, 3e-5); // measured 2.6e-6 (2026-12); 10x
 }
 
 TEST(RubberRings, WithoutArtificialStressTheyTear) {
@@ -103,4 +104,6 @@ TEST(RubberRings, WithoutArtificialStressTheyTear) {
               "%.2f dx, energy error %.2e\n",
               r.pieces[0], r.pieces[1], r.min_spacing / dx, run.summary.energy_error);
   EXPECT_GT(r.pieces[0] + r.pieces[1], 2);
+  EXPECT_LT(r.min_spacing, 0.5 * dx);        // clumped: measured 0.29 dx (2026-12)
+  EXPECT_LT(run.summary.energy_error, 5e-5); // measured 3.1e-6 (2026-12); 10x
 }

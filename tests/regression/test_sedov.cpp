@@ -22,6 +22,7 @@ void check_sedov(const std::string& deck, int dim, double blast_energy) {
               "energy error %.2e, %lld steps\n",
               deck.c_str(), R_sph, R, sedov.xi0(), 100.0 * (R_sph / R - 1.0),
               run.summary.energy_error, static_cast<long long>(run.summary.steps));
+  // The criteria; measured +0.83% and +2.07%, 3.8e-4 and 5.7e-4 in 2D and 3D (2026-12).
   EXPECT_NEAR(R_sph / R, 1.0, 0.03) << deck << ": SPH shock at " << R_sph << ", exact " << R;
   EXPECT_LT(run.summary.energy_error, 1e-3) << deck;
 }

@@ -29,6 +29,7 @@ TEST(Sod, PlateausAndShockPositionMatchTheExactSolution) {
                 "u %.5f (exact %.5f, %+.2f%%)\n",
                 lo, hi, p, exact.p_star(), 100 * (p / exact.p_star() - 1), u, exact.u_star(),
                 100 * (u / exact.u_star() - 1));
+    // The plateau criterion; measured (2026-12) p +0.08% and +0.23%, u +0.76% and +0.65%.
     EXPECT_NEAR(p / exact.p_star(), 1.0, 0.02) << "[" << lo << ", " << hi << ")";
     EXPECT_NEAR(u / exact.u_star(), 1.0, 0.02) << "[" << lo << ", " << hi << ")";
   }
@@ -43,6 +44,7 @@ TEST(Sod, PlateausAndShockPositionMatchTheExactSolution) {
     }
   std::printf("[measured] sod: shock at %.4f, exact %.4f, difference %.2f h\n", x_shock, shock,
               std::abs(x_shock - shock) / h_shock);
+  // The shock criterion; measured 0.14 h (2026-12).
   EXPECT_LT(std::abs(x_shock - shock), 2.0 * h_shock)
       << "shock at " << x_shock << ", exact " << shock << ", h " << h_shock;
 }

@@ -102,6 +102,11 @@ void report(const char* what, const SpallResult& r) {
 //  - 250 m/s: a spall plane where the releases first cross, z = 6 - 3 = 3 mm, within 2 h; the
 //    pull-back arrested at a spall strength within the threshold band widened by the 10%
 //    uncertainty of the acoustic estimate, 2.43 to 3.63 GPa.
+//  - At 150 m/s too, the tension that the swing of the free surface measures stays below the
+//    band's top, and what little fails, fails at the crossing.
+// Measured (2026-12; at 0.25 mm, and at the decks' 0.1 mm): peaks 142.0 and 233.4 m/s (143.3,
+// 233.3); at 150 m/s pull-back to -1.0 m/s, 1.9% fully damaged at z = 3.524 mm (-26.6 m/s, 0.1%,
+// none); at 250 m/s full damage at 3.332 mm, 2.78 GPa (3.133 mm, 2.74 GPa).
 void check(const config::Config& cfg, double speed, const SpallResult& r, double h) {
   report(cfg.run.title.c_str(), r);
   EXPECT_NEAR(r.peak_velocity, speed, 2.0 * 792e6 / (7830.0 * 5900.0)) << speed << " m/s";
@@ -110,9 +115,11 @@ void check(const config::Config& cfg, double speed, const SpallResult& r, double
     EXPECT_LT(r.damaged_fraction, 0.05) << speed << " m/s";
   } else {
     ASSERT_GT(r.spall_depth, 0.0) << "no spall at " << speed << " m/s";
-    EXPECT_NEAR(r.spall_depth, 3e-3, 2.0 * h) << speed << " m/s";
     EXPECT_GT(spall_strength(r), 2.43e9) << speed << " m/s";
-    EXPECT_LT(spall_strength(r), 3.63e9) << speed << " m/s";
+  }
+  EXPECT_LT(spall_strength(r), 3.63e9) << speed << " m/s";
+  if (r.spall_depth >= 0.0) {
+    EXPECT_NEAR(r.spall_depth, 3e-3, 2.0 * h) << speed << " m/s";
   }
 }
 

@@ -44,7 +44,6 @@ struct Debris {
   double core_damaged = 0.0, rear_damaged = 0.0;
   double velocity = 0.0; // m/s, axial velocity of the sphere's centre of mass
   double momentum_error = 0.0, energy_error = 0.0;
-  double wall_seconds = 0.0;
 };
 
 double global_sum(double x) {
@@ -112,7 +111,6 @@ Debris run_sphere(const config::Config& cfg) {
   const auto summary = sim.run();
   out.momentum_error = summary.momentum_error;
   out.energy_error = summary.energy_error;
-  out.wall_seconds = summary.wall_seconds;
   const auto& s = sim.store();
   count(s, out.mass_final, out.particles_final);
 
@@ -190,7 +188,7 @@ void report(const config::Config& cfg, const Debris& r) {
               "%lld sphere fragments (%lld of two or more particles), the largest %.4f of the "
               "sphere mass; fully damaged %.4f (core %.4f, rear hemisphere %.4f); centre of mass "
               "at %.1f m/s (%.4f of the impact speed); mass %.17g -> %.17g kg, particles %lld -> "
-              "%lld, sphere mass active %.6f; momentum error %.2e, energy error %.2e; %.1f s\n",
+              "%lld, sphere mass active %.6f; momentum error %.2e, energy error %.2e\n",
               cfg.run.title.c_str(), cfg.bodies[0].spacing * 1e3,
               cfg.bodies[1].shape.width[0] * 1e3, cfg.run.end_time * 1e6,
               static_cast<long long>(r.sphere_particles), static_cast<long long>(r.fragments),
@@ -198,14 +196,14 @@ void report(const config::Config& cfg, const Debris& r) {
               r.rear_damaged, r.velocity, r.velocity / cfg.bodies[0].velocity[2], r.mass_initial,
               r.mass_final, static_cast<long long>(r.particles_initial),
               static_cast<long long>(r.particles_final), r.sphere_active_mass / r.sphere_mass,
-              r.momentum_error, r.energy_error, r.wall_seconds);
+              r.momentum_error, r.energy_error);
 }
 
 // Checks common to both speeds: no particle made or lost, the sphere entirely within the active
 // box and under the velocity cut-off (its fragments hold all of it), momentum conserved to
-// round-off (the pair forces and the contact penalty are antisymmetric, on any number of
-// ranks), the energy error of the whole run within
-// 5% (1.4-1.9% measured, gained in the penalty contact at the impact: 2.5e-6 without it), and
+// round-off (the pair forces and the contact penalty are antisymmetric, on any number of ranks;
+// 6e-15 and 7e-15 measured, 2026-12), the energy error of the whole run within 5% (1.4-1.9%
+// measured, gained in the penalty contact at the impact: 2.5e-6 without it), and
 // the sphere slowed by the plate but not stopped. Taking along the PMMA column it sweeps out,
 // pi R^2 t rho = 0.12 of its mass, would leave it 0.89 of the impact speed; 0.8 allows about
 // twice that column.
@@ -214,7 +212,7 @@ void check_common(const config::Config& cfg, const Debris& r) {
   EXPECT_EQ(r.particles_final, r.particles_initial);
   EXPECT_NEAR(r.mass_final / r.mass_initial, 1.0, 1e-12);
   EXPECT_NEAR(r.sphere_active_mass / r.sphere_mass, 1.0, 1e-12);
-  EXPECT_LT(r.momentum_error, 1e-10);
+  EXPECT_LT(r.momentum_error, 1e-12);
   EXPECT_LT(r.energy_error, 0.05);
   EXPECT_LT(r.velocity, v0);
   EXPECT_GT(r.velocity, 0.8 * v0);
@@ -243,17 +241,17 @@ TEST(SteelSphere, IntactAt3000AndBrokenAt4570AtCiResolution) {
   // 12.7 spacings across, the outer particle layer is 1 - (1 - 2 / 12.7)^3 = 40% of the sphere,
   // its front half 20%: losing that leaves 0.8 in one piece, and the core and the rear
   // hemisphere, which the tension of the impact reaches last and weakest, (nearly) undamaged.
-  EXPECT_GT(a.largest, 0.7);
-  EXPECT_LT(a.core_damaged, 0.25);
-  EXPECT_LT(a.rear_damaged, 0.05);
+  EXPECT_GT(a.largest, 0.7);       // measured 0.851 (2026-12)
+  EXPECT_LT(a.core_damaged, 0.25); // 0.007
+  EXPECT_LT(a.rear_damaged, 0.05); // 0
 
   // 4.57 km/s: the sphere breaks through its centre (most of the core fully damaged); the
   // largest piece is at most about the rear hemisphere (0.5 of the mass; below 0.6). It is
   // broken into far more fragments, with far more of its mass fully damaged, than at 3.0 km/s (one
   // of the seed's ~440 fragments would hold 2.4 particles here: the count is compared between the
   // speeds, not matched).
-  EXPECT_LT(b.largest, 0.6);
-  EXPECT_GT(b.core_damaged, 0.5);
-  EXPECT_GT(b.fragments, 2 * a.fragments);
-  EXPECT_GT(b.fully_damaged, 2.0 * a.fully_damaged);
+  EXPECT_LT(b.largest, 0.6);                         // measured 0.482 (2026-12)
+  EXPECT_GT(b.core_damaged, 0.5);                    // 0.980
+  EXPECT_GT(b.fragments, 2 * a.fragments);           // 528 against 141
+  EXPECT_GT(b.fully_damaged, 2.0 * a.fully_damaged); // 0.486 against 0.124
 }

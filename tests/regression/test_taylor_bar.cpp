@@ -3,9 +3,9 @@
 // and 20 particles across. Reported against the cylinder-impact test of Johnson & Cook (1983):
 // the final length and the diameter of the footprint (the impact face). Checked: the bar has
 // stopped but for its elastic rebound (mean axial speed below 5% of the impact speed; the
-// rebound is about Y / (rho c_L) = 7 m/s), total energy within 1e-3, and the final length
-// between 60% and 80% of the initial one at every resolution. A validation run
-// (tools/validate), too long for CI.
+// rebound is about Y / (rho c_L) = 7 m/s), total energy within 1e-3, the final length between
+// 60% and 80% of the initial one and the footprint within 15% of the test's at every resolution.
+// A validation run (tools/validate), too long for CI.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,9 +62,14 @@ TEST(TaylorBarValidation, ThreeResolutions) {
                 1e3 * test_length, 100.0 * (s.length / test_length - 1.0), 1e3 * s.footprint,
                 1e3 * test_footprint, 100.0 * (s.footprint / test_footprint - 1.0), s.vz,
                 run.summary.energy_error);
+    // Measured (2026-12) at 10, 15, 20 across: v_z 0.61, -0.52, -2.22 m/s; energy error 1.2e-4,
+    // 8.9e-5, 6.3e-5; length 0.73, 0.72, 0.70 l0; footprint -8.2%, -7.8%, +6.1%. The footprint,
+    // the widest particle of the bottom layer plus one spacing, is coarse: one spacing is 6% of
+    // it at 10 across.
     EXPECT_LT(std::abs(s.vz), 0.05 * 190.0);
     EXPECT_LT(run.summary.energy_error, 1e-3);
     EXPECT_GT(s.length, 0.6 * l0);
     EXPECT_LT(s.length, 0.8 * l0);
+    EXPECT_NEAR(s.footprint / test_footprint, 1.0, 0.15);
   }
 }

@@ -65,6 +65,6 @@ TEST(ViscosityReconstruction, HomologousCompressionIsNotHeated) {
   std::printf("[measured] homologous compression: largest viscous heating %.3e W/kg plain, "
               "%.3e W/kg with the limited reconstruction\n",
               plain, limited);
-  EXPECT_GT(plain, 1e-4);
-  EXPECT_LT(limited, 1e-12 * plain);
+  EXPECT_GT(plain, 1e-4);            // measured 1.35e-4 W/kg (2026-12)
+  EXPECT_LT(limited, 1e-12 * plain); // round-off: measured 9e-35 W/kg
 }
