@@ -253,8 +253,16 @@ void read_checkpoint_section(const TableReader& t, CheckpointSection& c) {
 // [contact]
 
 void read_contact(const TableReader& t, ContactSection& c) {
-  t.allow_only({"stiffness", "friction"});
+  t.allow_only({"method", "stiffness", "friction"});
   c.enabled = true;
+  c.method = t.choice<ContactMethod>("method", {{"penalty", ContactMethod::penalty},
+                                                {"no-tension", ContactMethod::no_tension}})
+                 .value_or(c.method);
+  if (c.method == ContactMethod::no_tension)
+    for (const std::string_view key : {"stiffness", "friction"})
+      if (const auto* node = t.find(key))
+        t.fail(*node, t.key_in(key) + " belongs to method = \"penalty\"; the no-tension "
+                                      "interface has neither stiffness nor friction");
   c.stiffness = t.number_or("stiffness", c.stiffness, greater_than(0.0));
   c.friction = t.number_or("friction", c.friction, at_least(0.0));
 }

@@ -84,14 +84,19 @@ void contact_force(const core::ParticleStore& s, const double* m, std::size_t i,
   du += 0.5 * visc_mg * xn * vn + (ft > 0.0 ? 0.5 * ft * vt_norm / m[i] : 0.0);
 }
 
-// Sum exclusion: one member fully damaged (with its material's flag) and the pair in tension.
+// Sum exclusion: a pair in tension (p_i + p_j < 0) with one member fully damaged (and its
+// material's flag set), or across a no-tension interface between two bodies.
 bool separated(const core::ParticleStore& s, const ForceParameters& params, std::size_t i,
                std::size_t j) {
+  if (!(s.p[i] + s.p[j] < 0.0))
+    return false;
+  if (params.no_tension_interface && s.body[i] != s.body[j])
+    return true;
   const auto excluded = [&](std::size_t k) {
     return params.damage[k] >= 1.0 &&
            params.sum_exclusion[static_cast<std::size_t>(s.material[k])] != 0;
   };
-  return (excluded(i) || excluded(j)) && s.p[i] + s.p[j] < 0.0;
+  return params.damage != nullptr && (excluded(i) || excluded(j));
 }
 
 } // namespace
@@ -202,7 +207,7 @@ double momentum_energy(core::ParticleStore& s, const neighbour::CellList& nl,
           contact_force<D>(s, m, i, j, dx, dv, r, mg * visc, params, acc, du);
           continue;
         }
-        if (params.damage != nullptr && separated(s, params, i, j))
+        if ((params.damage != nullptr || params.no_tension_interface) && separated(s, params, i, j))
           continue;
         // dv_i/dt = sum_j m_j (A_i + A_j + f_ij^n (R_i + R_j) - Pi_ij I) gW_ij
         // du_i/dt = -sum_j m_j v_ij . (A_i + (f_ij^n (R_i + R_j) - Pi_ij I)/2) gW_ij

@@ -45,7 +45,9 @@ public:
     params_.xsph = cfg.sph.xsph;
     params_.cfl = cfg.time.cfl;
     params_.inert = cfg.sph.active_box.has_value() || std::isfinite(cfg.sph.max_velocity);
-    params_.contact = cfg.contact.enabled;
+    params_.contact = cfg.contact.enabled && cfg.contact.method == config::ContactMethod::penalty;
+    params_.no_tension_interface =
+        cfg.contact.enabled && cfg.contact.method == config::ContactMethod::no_tension;
 
     params_.contact_stiffness = cfg.contact.stiffness;
     params_.contact_friction = cfg.contact.friction;

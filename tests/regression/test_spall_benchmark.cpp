@@ -24,6 +24,11 @@ struct SpallResult {
   // m, z of the first fully damaged target particle near the axis; -1 while there is none
   double spall_depth = -1.0;
   double damaged_fraction = 0.0; // of the target's particles near the axis, fully damaged
+  // At the end: of the target's and of the flyer's mass, fully damaged; the band of the target
+  // particles near the axis with D >= 0.5, its extent in z (from the lowest to the highest
+  // such particle, plus one spacing) and its mean z.
+  double target_mass_damaged = 0.0, flyer_mass_damaged = 0.0;
+  double band_thickness = 0.0, band_centre = -1.0;
 };
 
 config::Config benchmark_deck(const std::string& name) {
@@ -72,6 +77,27 @@ SpallResult run_spall(config::Config cfg, double spacing) {
       }
     }
     out.damaged_fraction = full / n;
+    if (t < cfg.run.end_time * (1.0 - 1e-12))
+      return;
+    double mass[2] = {0.0, 0.0}, broken[2] = {0.0, 0.0};
+    double lo = 1e300, hi = -1e300, z_sum = 0.0, count = 0.0;
+    for (std::size_t i = 0; i < s.n_real(); ++i) {
+      const auto b = static_cast<std::size_t>(s.body[i]);
+      mass[b] += s.m[i];
+      broken[b] += s.damage[i] >= 1.0 ? s.m[i] : 0.0;
+      if (b == 1 && s.x[2 * i] < 5e-3 && s.damage[i] >= 0.5) {
+        lo = std::min(lo, s.x[2 * i + 1]);
+        hi = std::max(hi, s.x[2 * i + 1]);
+        z_sum += s.x[2 * i + 1];
+        count += 1.0;
+      }
+    }
+    out.flyer_mass_damaged = broken[0] / mass[0];
+    out.target_mass_damaged = broken[1] / mass[1];
+    if (count > 0.0) {
+      out.band_thickness = hi - lo + spacing;
+      out.band_centre = z_sum / count;
+    }
   });
   return out;
 }
@@ -91,6 +117,10 @@ void report(const char* what, const SpallResult& r) {
               "damaged: %.1f%% of the target near the axis\n",
               what, r.peak_velocity, r.pullback_velocity, strength / 1e9, depth,
               100.0 * r.damaged_fraction);
+  std::printf("[measured] %s: fully damaged mass: target %.2f%%, flyer %.2f%%; D >= 0.5 near the "
+              "axis: band %.3f mm thick, centred at z = %.3f mm\n",
+              what, 100.0 * r.target_mass_damaged, 100.0 * r.flyer_mass_damaged,
+              r.band_thickness * 1e3, r.band_centre * 1e3);
 }
 
 // The physics checks of both resolutions, h the smoothing length.
@@ -110,10 +140,23 @@ void report(const char* what, const SpallResult& r) {
 void check(const config::Config& cfg, double speed, const SpallResult& r, double h) {
   report(cfg.run.title.c_str(), r);
   EXPECT_NEAR(r.peak_velocity, speed, 2.0 * 792e6 / (7830.0 * 5900.0)) << speed << " m/s";
+  // The flyer is not spalled (its releases never meet at a tension above the threshold): at
+  // most 1% of its mass fully damaged; measured 0 at 0.25 and 0.1 mm (2026-12).
+  EXPECT_LE(r.flyer_mass_damaged, 0.01) << speed << " m/s";
   if (speed < 200.0) {
     EXPECT_LT(r.pullback_velocity, 0.3 * r.peak_velocity) << speed << " m/s";
     EXPECT_LT(r.damaged_fraction, 0.05) << speed << " m/s";
+    // Below incipient spall: at most 2% of the target fully damaged; measured 0.24% (0.25 mm)
+    // and 1.29% (0.1 mm) (2026-12).
+    EXPECT_LE(r.target_mass_damaged, 0.02) << speed << " m/s";
   } else {
+    // A spall band, not a spalled half: measured 17.8% of the target fully damaged and a
+    // D >= 0.5 band 2.3 mm thick at 0.25 mm, 15.6% and 2.7 mm at 0.1 mm (2026-12; 43% and
+    // 4.2 mm before the growth was gated by the threshold). The band's width is set by the
+    // growth time of the Cagnoux-Glenn law (theory manual, section 13.3), not by the
+    // resolution; these bounds catch a return to the latched growth.
+    EXPECT_LT(r.target_mass_damaged, 0.25) << speed << " m/s";
+    EXPECT_LT(r.band_thickness, 3.5e-3) << speed << " m/s";
     ASSERT_GT(r.spall_depth, 0.0) << "no spall at " << speed << " m/s";
     EXPECT_GT(spall_strength(r), 2.43e9) << speed << " m/s";
   }

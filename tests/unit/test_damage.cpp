@@ -1,6 +1,7 @@
 // Single-particle tests of the damage laws against hand-integrated values: Grady-Kipp growth
 // through successive flaw activations and the flaw limiter, the crack dimension, Cagnoux-Glenn
-// onset and growth over the Glenn-Chudnovsky size (which solves its energy balance), the
+// onset and growth over the Glenn-Chudnovsky size (which solves its energy balance) gated by the
+// intact material's stress, the intact stress itself, the
 // Johnson-Cook failure strain and its sum, and the coupling of damage back to the stress.
 #include <gtest/gtest.h>
 
@@ -192,6 +193,47 @@ TEST(CagnouxGlennDamage, OnsetAtTheThresholdThenGrowthAtTheCrackSpeed) {
   EXPECT_NEAR(std::cbrt(s.damage[0]), 2.0 * cg * st.dt / size, 1e-12);
   const double t = st.dt + time_to_failure(model, s, st.dt, 2e-3);
   EXPECT_NEAR(t, size / (2.0 * cg), st.dt);
+}
+
+TEST(CagnouxGlennDamage, GrowthStopsWhileTheIntactStressIsBelowTheThreshold) {
+  // Onset at 1.05 sigma_c; then the tension of the intact material falls to 0.9 sigma_c (a
+  // neighbouring crack's relief): D stays; back at 1.05 sigma_c it grows at the same rate.
+  config::DamageParameters p;
+  p.type = config::DamageType::cagnoux_glenn;
+  p.cagnoux_glenn.fracture_toughness = 50e6;
+  const material::CagnouxGlennDamage model(p);
+  auto s = one_particle(1.05e9, 0, true);
+  s.fracture_threshold[0] = 1e9;
+  auto st = step_of(1e-9, 2e-3);
+  st.tensile_strain_rate = 1e4;
+  for (int n = 0; n < 3; ++n)
+    model.advance(s, 0, st);
+  const double D = s.damage[0];
+  const double rate = std::cbrt(D) / (3.0 * st.dt); // D^(1/3) grows linearly from the onset
+  ASSERT_GT(D, 0.0);
+  s.p[0] = -0.9e9 * (1.0 - D); // the reduced tension the store holds for 0.9 sigma_c intact
+  EXPECT_EQ(model.advance(s, 0, st), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(s.damage[0], D);
+  s.p[0] = -1.05e9 * (1.0 - D);
+  model.advance(s, 0, st);
+  EXPECT_NEAR(std::cbrt(s.damage[0]), std::cbrt(D) + rate * st.dt, 1e-12);
+}
+
+TEST(IntactStress, UndoesTheTensionReductionAndTheScaledShearModulus) {
+  // D = 0.5, the store's p = -0.5 GPa (the reduced tension of -1 GPa intact), S = diag(0.2,
+  // -0.1, -0.1) GPa: the intact sigma_xx = 0.2 + 1 GPa with a constant G, 0.4 + 1 GPa with
+  // G (1 - D) (the deviator then is half the intact one). Compression is not reduced.
+  auto s = one_particle(0.5e9, 0, false);
+  s.damage[0] = 0.5;
+  s.stress_deviator[0] = 0.2e9;
+  s.stress_deviator[1] = s.stress_deviator[2] = -0.1e9;
+  const auto constant = material::intact_stress(s, 0, false);
+  EXPECT_DOUBLE_EQ(constant[0], 1.2e9);
+  EXPECT_DOUBLE_EQ(constant[1], 0.9e9);
+  EXPECT_DOUBLE_EQ(material::largest_principal_value(constant), 1.2e9);
+  EXPECT_DOUBLE_EQ(material::intact_stress(s, 0, true)[0], 1.4e9);
+  s.p[0] = 1e9;
+  EXPECT_DOUBLE_EQ(material::intact_stress(s, 0, false)[0], -0.8e9);
 }
 
 TEST(JohnsonCookFailure, FailureStrainOf4340Steel) {

@@ -308,11 +308,15 @@ struct Boundary {
   SourcePosition where;
 };
 
-// Contact between bodies (deck section [contact]): pairs of particles of different bodies do
-// not interact through the SPH sums but through a penalty force when closer than their mean
-// spacing, with Coulomb friction.
+// Contact between bodies (deck section [contact]). `penalty`: pairs of particles of different
+// bodies do not interact through the SPH sums but through a penalty force when closer than
+// their mean spacing, with Coulomb friction. `no-tension`: they interact through the SPH sums
+// while the pair is in compression (p_i + p_j >= 0) and not at all in tension, so that the
+// interface transmits the shock as the material does and opens where it is pulled apart.
+enum class ContactMethod { penalty, no_tension };
 struct ContactSection {
-  bool enabled = false;   // the section is present
+  bool enabled = false; // the section is present
+  ContactMethod method = ContactMethod::penalty;
   double stiffness = 1.0; // kappa of the penalty, > 0
   double friction = 0.0;  // Coulomb coefficient, >= 0
 };

@@ -90,8 +90,10 @@ struct ForceParameters {
   // has D >= 1 and its material's flag is set, and p_i + p_j < 0.
   const double* damage = nullptr;
   std::vector<char> sum_exclusion; // per material
-  // Solid form only: contact between bodies ([contact]).
+  // Solid form only: contact between bodies ([contact]). `contact`: the penalty method;
+  // `no_tension_interface`: pairs of different bodies in tension are left out of the sums.
   bool contact = false;
+  bool no_tension_interface = false;
   double contact_stiffness = 1.0;
   double contact_friction = 0.0;
 };

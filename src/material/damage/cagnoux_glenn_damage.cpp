@@ -22,16 +22,16 @@ double CagnouxGlennDamage::advance(core::ParticleStore& s, std::size_t i,
   double& D = s.damage[i];
   if (D >= 1.0)
     return std::numeric_limits<double>::infinity();
-  const double sigma_1 = largest_principal_value(cauchy_stress(s, i));
-  if (s.fragment_size[i] == 0.0) {
-    if (sigma_1 < (1.0 - D) * s.fracture_threshold[i])
-      return std::numeric_limits<double>::infinity();
+  // Onset and growth both need the intact material's stress at or above the particle's
+  // threshold: cracks run while they are loaded, and stop where a neighbouring crack has
+  // relieved the stress.
+  const double sigma_1 = largest_principal_value(intact_stress(s, i, p_.scale_shear_modulus));
+  if (sigma_1 < s.fracture_threshold[i])
+    return std::numeric_limits<double>::infinity();
+  if (s.fragment_size[i] == 0.0)
     s.fragment_size[i] = glenn_chudnovsky_size(
         s.fracture_threshold[i], p_.cagnoux_glenn.fracture_toughness, s.rho[i],
         young_modulus(s, i, step.shear_modulus), step.tensile_strain_rate);
-  }
-  if (!(sigma_1 > 0.0))
-    return std::numeric_limits<double>::infinity();
   const double rate = 2.0 * p_.crack_speed * s.cs[i] / s.fragment_size[i];
   return grow_damage(D, rate, 1.0, p_.crack_dimension, step);
 }

@@ -18,6 +18,21 @@ SymmetricTensor cauchy_stress(const core::ParticleStore& s, std::size_t i) {
   return sigma;
 }
 
+SymmetricTensor intact_stress(const core::ParticleStore& s, std::size_t i,
+                              bool scale_shear_modulus) {
+  const double D = s.damage[i];
+  if (!(D < 1.0))
+    return cauchy_stress(s, i);
+  auto sigma = SymmetricTensor::load(&s.stress_deviator[i * 6]);
+  if (scale_shear_modulus)
+    for (int k = 0; k < 6; ++k)
+      sigma[k] /= 1.0 - D;
+  const double p = s.p[i] < 0.0 ? s.p[i] / (1.0 - D) : s.p[i];
+  for (int k = 0; k < 3; ++k)
+    sigma[k] -= p;
+  return sigma;
+}
+
 double largest_principal_value(const SymmetricTensor& t) {
   Eigen::Matrix3d m;
   for (int a = 0; a < 3; ++a)

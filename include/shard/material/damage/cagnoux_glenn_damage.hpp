@@ -3,7 +3,8 @@
 // of that name (seed 000: a threshold stress with a +-10% random variation per particle, then
 // time-dependent growth) is defined in reports that are not public; Shard builds it from the
 // known pieces, and every part below that is not from a cited source is an assumption:
-//   - onset (Shard): when sigma_1 / (1 - D) first reaches the particle's threshold
+//   - onset (Shard): when the largest principal stress of the intact material sigma_1
+//     (intact_stress, damage_model.hpp) first reaches the particle's threshold
 //     sigma_c,i = sigma_c (1 + x (2 U_i - 1)), U_i uniform from (seed, id) (flaw_seeding.hpp);
 //   - fragment size (Glenn & Chudnovsky 1986, J. Appl. Phys. 59, 1379): at onset, from the
 //     energy balance of a fragment of size s at the tensile strain rate e,
@@ -12,7 +13,8 @@
 //     which tends to Grady's (24 K_IC^2 / (rho c e)^2)^(1/3) at high rates and to
 //     2 K_IC^2 / sigma_c^2 at low rates;
 //   - growth (Shard): cracks nucleated a distance s apart run at c_g = crack_speed c_L and join
-//     when they have crossed s/2, d(D^(1/d))/dt = 2 c_g / s, while sigma_1 > 0.
+//     when they have crossed s/2, d(D^(1/d))/dt = 2 c_g / s, while sigma_1 >= sigma_c,i (the
+//     relief of a neighbouring crack stops a particle's growth).
 #include "shard/material/damage/damage_model.hpp"
 
 namespace shard::material {

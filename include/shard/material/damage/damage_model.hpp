@@ -31,6 +31,15 @@ public:
 // The stress sigma = S - p I of particle i (3 x 3; theta-theta is zz in the axisymmetric
 // geometry) and its largest principal value, positive in tension.
 SymmetricTensor cauchy_stress(const core::ParticleStore& s, std::size_t i);
+
+// The stress the intact part (1 - D) of particle i carries, the one the Cagnoux-Glenn threshold
+// sees (theory manual, section 13.5): the coupling reduced the tension p < 0 to (1 - D) p and,
+// with `scale_shear_modulus`, the deviator's rate to G (1 - D); both are undone here, so
+//   sigma_intact = S / g - p / f I,  f = 1 - D where p < 0 (else 1), g = 1 - D when G scales
+// (else 1). With a constant G the deviator is already that of the intact material. The
+// stress of a fully damaged particle is returned as it is.
+SymmetricTensor intact_stress(const core::ParticleStore& s, std::size_t i,
+                              bool scale_shear_modulus);
 double largest_principal_value(const SymmetricTensor& t);
 
 // Young's modulus E = 9 K G / (3 K + G) of particle i, with the bulk modulus from its
