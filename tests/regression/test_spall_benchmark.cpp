@@ -135,8 +135,8 @@ void report(const char* what, const SpallResult& r) {
 //  - At 150 m/s too, the tension that the swing of the free surface measures stays below the
 //    band's top, and what little fails, fails at the crossing.
 // Measured (2026-12; at 0.25 mm, and at the decks' 0.1 mm): peaks 142.0 and 233.4 m/s (143.3,
-// 233.3); at 150 m/s pull-back to -1.0 m/s, 1.9% fully damaged at z = 3.524 mm (-26.6 m/s, 0.1%,
-// none); at 250 m/s full damage at 3.332 mm, 2.78 GPa (3.133 mm, 2.74 GPa).
+// 233.4); at 150 m/s pull-back to 14.9 m/s, none fully damaged near the axis (18.5 m/s, none);
+// at 250 m/s full damage first at 3.334 mm, 2.79 GPa (3.134 mm, 2.76 GPa).
 void check(const config::Config& cfg, double speed, const SpallResult& r, double h) {
   report(cfg.run.title.c_str(), r);
   EXPECT_NEAR(r.peak_velocity, speed, 2.0 * 792e6 / (7830.0 * 5900.0)) << speed << " m/s";
