@@ -14,6 +14,20 @@ function(shard_skipped_test name label reason)
   set_tests_properties(${name} PROPERTIES LABELS ${label} SKIP_RETURN_CODE 77)
 endfunction()
 
+# The environment of a test under mpirun with `ranks` ranks: oversubscription allowed (the CI
+# machine may have fewer cores than ranks), root allowed, and, only when the ranks outnumber
+# the cores, waiting ranks yield their core (measured: 3 ranks on 2 cores twice as fast with
+# the yield, 2 ranks on 2 cores 1.8 times slower).
+cmake_host_system_information(RESULT SHARD_CORES QUERY NUMBER_OF_LOGICAL_CORES)
+function(shard_mpi_environment out ranks)
+  set(env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+      OMPI_MCA_rmaps_base_oversubscribe=1)
+  if(ranks GREATER SHARD_CORES)
+    list(APPEND env OMPI_MCA_mpi_yield_when_idle=1)
+  endif()
+  set(${out} "${env}" PARENT_SCOPE)
+endfunction()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)
 endif()

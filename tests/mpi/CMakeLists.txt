@@ -1,40 +1,40 @@
-# Tests that run under mpirun on several rank counts. mpirun is told to oversubscribe (the CI
-# machine may have fewer cores than ranks), to yield the core while it waits, and allowed to run
-# as root. PROCESSORS is the rank count (ctest runs a test wider than -j alone).
-set(SHARD_MPI_TEST_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-                               OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1)
+# Tests that run under mpirun on several rank counts (environment: shard_mpi_environment).
+# PROCESSORS is the rank count (ctest runs a test wider than -j alone).
 
 # Particle output: HDF5 dumps, XDMF index, history.csv.
 add_executable(shard_mpi_io_tests mpi_test_main.cpp test_hdf5_dump.cpp test_xdmf_history.cpp)
 target_link_libraries(shard_mpi_io_tests PRIVATE shard_lib GTest::gtest)
 foreach(ranks 1 2 3)
+  shard_mpi_environment(env ${ranks})
   add_test(NAME mpi_io_np${ranks}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                    ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_io_tests> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(mpi_io_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS ${ranks}
-                       ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
+                       ENVIRONMENT "${env}")
 endforeach()
 
 # The fragment finder: the definition on one rank, and the same tables for any rank count.
 add_executable(shard_mpi_fragment_tests mpi_test_main.cpp test_fragments.cpp test_fragments_mpi.cpp)
 target_link_libraries(shard_mpi_fragment_tests PRIVATE shard_lib GTest::gtest)
 foreach(ranks 1 2 3 4)
+  shard_mpi_environment(env ${ranks})
   add_test(NAME mpi_fragments_np${ranks}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                    ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_fragment_tests> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(mpi_fragments_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS ${ranks}
-                       ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
+                       ENVIRONMENT "${env}")
 endforeach()
 
 # A sample run for the Python checks of the format and of tools/plot_dump.py.
 add_executable(write_io_sample write_io_sample.cpp)
 target_link_libraries(write_io_sample PRIVATE shard_lib)
 set(SHARD_IO_SAMPLE_DIR ${CMAKE_CURRENT_BINARY_DIR}/io_sample)
+shard_mpi_environment(env 3)
 add_test(NAME mpi_io_sample
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe ${MPIEXEC_PREFLAGS}
                  $<TARGET_FILE:write_io_sample> ${MPIEXEC_POSTFLAGS} ${SHARD_IO_SAMPLE_DIR})
 set_tests_properties(mpi_io_sample PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 3 FIXTURES_SETUP io_sample
-                     ENVIRONMENT "${SHARD_MPI_TEST_ENVIRONMENT}")
+                     ENVIRONMENT "${env}")
 
 # The plotting tool is for the system Python with h5py, numpy and matplotlib.
 find_program(SHARD_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

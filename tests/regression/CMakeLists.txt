@@ -10,8 +10,6 @@ gtest_discover_tests(shard_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 
 # The same problems on several ranks must give the same answer as on one. The one-rank
 # references are computed once, by rank_independence_reference, and read by every rank count.
-set(SHARD_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-    OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1)
 set(SHARD_RANK_REFERENCE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rank_reference)
 add_test(NAME rank_independence_reference
          COMMAND $<TARGET_FILE:shard_regression_tests>
@@ -24,28 +22,31 @@ add_test(NAME rank_independence_reference_dir
 set_tests_properties(rank_independence_reference_dir PROPERTIES LABELS "mpi"
                      FIXTURES_SETUP rank_reference_dir)
 foreach(np 2 3 4)
+  shard_mpi_environment(env ${np})
   add_test(NAME rank_independence_np${np}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
                    $<TARGET_FILE:shard_regression_tests> --gtest_filter=RankIndependence.*)
   set_tests_properties(rank_independence_np${np} PROPERTIES LABELS "mpi"
-                       ENVIRONMENT "${SHARD_MPI_ENV};SHARD_RANK_REFERENCE_DIR=${SHARD_RANK_REFERENCE_DIR}"
+                       ENVIRONMENT "${env};SHARD_RANK_REFERENCE_DIR=${SHARD_RANK_REFERENCE_DIR}"
                        PROCESSORS ${np} FIXTURES_REQUIRED rank_reference)
 endforeach()
 
 # Restarts are bit-for-bit on the same rank count, on one rank and on several.
 foreach(np 1 2)
+  shard_mpi_environment(env ${np})
   add_test(NAME restart_np${np}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
                    $<TARGET_FILE:shard_regression_tests> --gtest_filter=Restart.*)
-  set_tests_properties(restart_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${SHARD_MPI_ENV}"
+  set_tests_properties(restart_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${env}"
                        PROCESSORS 2)
 endforeach()
 
 # The fragment tables of a run are written by rank 0 alone, on one rank and on several.
 foreach(np 1 2)
+  shard_mpi_environment(env ${np})
   add_test(NAME fragment_output_np${np}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
                    $<TARGET_FILE:shard_regression_tests> --gtest_filter=FragmentOutput.*)
-  set_tests_properties(fragment_output_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${SHARD_MPI_ENV}"
+  set_tests_properties(fragment_output_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "${env}"
                        PROCESSORS 2)
 endforeach()
