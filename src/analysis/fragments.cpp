@@ -42,7 +42,8 @@ bool consistent(const FragmentInput& in) {
   const std::size_t n = in.id.size();
   const std::size_t vector_size = n * static_cast<std::size_t>(in.dim);
   return in.material.size() == n && in.x.size() == vector_size && in.v.size() == vector_size &&
-         in.m.size() == n && in.h.size() == n && in.damage.size() == n && in.active.size() == n;
+         in.m.size() == n && in.h.size() == n && in.damage.size() == n && in.active.size() == n &&
+         (in.group.empty() || in.group.size() == n);
 }
 
 // Every rank throws if the input of any rank is malformed or the ranks disagree on dim.
@@ -59,10 +60,11 @@ void check_input(const FragmentInput& in, MPI_Comm comm) {
 }
 
 // The intact particles, the only ones that can be bonded: this rank's own first, then the copies
-// received from other ranks. Each point has dim coordinates followed by its smoothing length.
+// received from other ranks. Each point has dim coordinates followed by its smoothing length,
+// and a group.
 struct Points {
   std::size_t dim = 3;
-  std::vector<std::int64_t> id;
+  std::vector<std::int64_t> id, group;
   std::vector<double> xh;
 
   std::size_t size() const { return id.size(); }
@@ -205,6 +207,8 @@ private:
 
 // Symmetric in a and b to the last bit, so every rank holding both decides the same.
 bool bonded(const Points& p, std::size_t a, std::size_t b, double link_factor) {
+  if (p.group[a] != p.group[b])
+    return false;
   const double length = link_factor * 0.5 * (p.h(a) + p.h(b));
   double d2 = 0.0;
   for (std::size_t d = 0; d < p.dim; ++d) {
@@ -511,6 +515,7 @@ std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOpti
     if (in.active[i] != 0.0 && in.damage[i] < options.damage_threshold) {
       particle_of_point.push_back(i);
       points.id.push_back(in.id[i]);
+      points.group.push_back(in.group.empty() ? 0 : in.group[i]);
       points.xh.insert(points.xh.end(), in.x.begin() + static_cast<std::ptrdiff_t>(i * D),
                        in.x.begin() + static_cast<std::ptrdiff_t>((i + 1) * D));
       points.xh.push_back(in.h[i]);
@@ -524,7 +529,9 @@ std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOpti
   const Halo halo = plan_halo(comm, points, reach);
   const std::vector<std::int64_t> copy_ids = exchange(comm, halo, points.id, 1);
   const std::vector<double> copy_xh = exchange(comm, halo, points.xh, D + 1);
+  const std::vector<std::int64_t> copy_groups = exchange(comm, halo, points.group, 1);
   points.id.insert(points.id.end(), copy_ids.begin(), copy_ids.end());
+  points.group.insert(points.group.end(), copy_groups.begin(), copy_groups.end());
   points.xh.insert(points.xh.end(), copy_xh.begin(), copy_xh.end());
 
   DisjointSets sets(points.size());
@@ -572,6 +579,29 @@ std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOpti
     }
   }
   return fragments;
+}
+
+std::vector<MaterialFragments> fragments_by_material(const std::vector<Fragment>& fragments) {
+  std::vector<MaterialFragments> out;
+  for (const Fragment& f : fragments) {
+    auto it = std::lower_bound(
+        out.begin(), out.end(), f.material,
+        [](const MaterialFragments& s, std::int32_t material) { return s.material < material; });
+    if (it == out.end() || it->material != f.material) {
+      it = out.insert(it, MaterialFragments{});
+      it->material = f.material;
+    }
+    it->mass += f.mass;
+    it->largest_mass = std::max(it->largest_mass, f.mass);
+    if (f.particles > 1) {
+      ++it->pieces;
+      it->pieces_mass += f.mass;
+    } else {
+      ++it->dust;
+      it->dust_mass += f.mass;
+    }
+  }
+  return out;
 }
 
 void write_fragments_csv(const std::string& path, const std::vector<Fragment>& fragments) {

@@ -103,15 +103,21 @@ template <class T> std::vector<T> first_n(const std::vector<T>& values, std::siz
   return {values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n)};
 }
 
-// Collective: the fragments of the real particles (damage 0 without solid mechanics).
-std::vector<analysis::Fragment>
-fragments_of(const core::ParticleStore& s, const config::FragmentSection& section, MPI_Comm comm) {
+// Collective: the fragments of the real particles (damage 0 without solid mechanics). With
+// [contact] the bodies meet only at an interface that carries no tension, so no bond joins two
+// bodies; without it they are joined through the sums like the material inside a body.
+std::vector<analysis::Fragment> fragments_of(const core::ParticleStore& s,
+                                             const config::Config& cfg, MPI_Comm comm) {
+  const config::FragmentSection& section = cfg.fragments;
   const std::size_t n = s.n_real();
   const std::size_t nd = n * static_cast<std::size_t>(s.dim());
   analysis::FragmentInput in;
   in.dim = s.dim();
   in.id = first_n(s.id, n);
   in.material = first_n(s.material, n);
+  if (cfg.contact.enabled)
+    for (std::size_t i = 0; i < n; ++i)
+      in.group.push_back(static_cast<std::int32_t>(s.body[i]));
   in.x = first_n(s.x, nd);
   in.v = first_n(s.v, nd);
   in.m = first_n(s.m, n);
@@ -345,7 +351,7 @@ void Simulation::write_dump(double time, std::int64_t step) {
   output_->xdmf->add(io::xdmf_entry(file, header, n_global, views, ints));
   ++output_->dumps;
   if (cfg_.fragments.at_dumps) {
-    const auto table = fragments_of(store_, cfg_.fragments, domain_.comm());
+    const auto table = fragments_of(store_, cfg_, domain_.comm());
     const fs::path csv =
         fs::path(output_->dir) / (fs::path(file).stem().string() + "_fragments.csv");
     io::write_fragment_csv(domain_.comm(), csv.string(), table);
@@ -354,8 +360,9 @@ void Simulation::write_dump(double time, std::int64_t step) {
 }
 
 void Simulation::report_fragments(double time, std::int64_t step, RunSummary& sum) {
-  const auto table = fragments_of(store_, cfg_.fragments, domain_.comm());
+  const auto table = fragments_of(store_, cfg_, domain_.comm());
   sum.fragments = static_cast<std::int64_t>(table.size());
+  sum.material_fragments = analysis::fragments_by_material(table);
   const auto largest = std::max_element(
       table.begin(), table.end(), [](const auto& a, const auto& b) { return a.mass < b.mass; });
   if (largest != table.end()) {
@@ -601,6 +608,12 @@ RunSummary Simulation::run() {
                   static_cast<long long>(sum.fragments), sum.largest_fragment_mass,
                   static_cast<long long>(sum.largest_fragment_particles),
                   sum.fragment_table.empty() ? "" : " -> ", sum.fragment_table.c_str());
+    for (const auto& f : sum.material_fragments)
+      std::printf("    %s: largest %.4f of its %.4g kg; %lld piece(s) of 2 or more particles "
+                  "(%.4f of the mass), %lld single particle(s) (%.4f)\n",
+                  cfg_.materials[static_cast<std::size_t>(f.material)].name.c_str(),
+                  f.largest_mass / f.mass, f.mass, static_cast<long long>(f.pieces),
+                  f.pieces_mass / f.mass, static_cast<long long>(f.dust), f.dust_mass / f.mass);
     if (sum.deactivated > 0)
       std::printf("  %lld particle(s) became inert free-flyers (active box, velocity cut-off)\n",
                   static_cast<long long>(sum.deactivated));

@@ -79,9 +79,12 @@ void contact_force(const core::ParticleStore& s, const double* m, std::size_t i,
     if (ft > 0.0)
       acc[a] -= ft / m[i] * vt[a] / vt_norm;
   }
-  // The viscous work as in the hydro form (along n_ij); friction's heat, ft |v_t|, is shared
-  // equally.
-  du += 0.5 * visc_mg * xn * vn + (ft > 0.0 ? 0.5 * ft * vt_norm / m[i] : 0.0);
+  // The work of the normal force on the pair's relative motion, (F_n + F_visc) v_ij . n_ij, is
+  // taken from the two particles' internal energies in equal halves, as the pressure and
+  // viscosity terms of the sums do: the spring's energy is held as heat while the bodies are
+  // pressed together and returned as they part, so the total energy is conserved. Friction's
+  // heat, ft |v_t|, is shared equally.
+  du += -0.5 * (fn + f_visc) * vn / m[i] + (ft > 0.0 ? 0.5 * ft * vt_norm / m[i] : 0.0);
 }
 
 // Sum exclusion: a pair in tension (p_i + p_j < 0) with one member fully damaged (and its

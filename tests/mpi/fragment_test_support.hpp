@@ -22,6 +22,7 @@ namespace shard::test {
 struct Particle {
   std::int64_t id = 0;
   std::int32_t material = 0;
+  std::int32_t group = 0; // no bonds between groups
   std::array<double, 3> x{0, 0, 0}, v{0, 0, 0};
   double m = 1.0, h = 1.0, damage = 0.0, active = 1.0;
 };
@@ -39,6 +40,10 @@ inline analysis::FragmentInput to_input(int dim, const std::vector<Particle>& pa
     in.damage.push_back(p.damage);
     in.active.push_back(p.active);
   }
+  // Groups only where the set has more than one, so that both forms of the input are tested.
+  if (std::any_of(particles.begin(), particles.end(), [](const Particle& p) { return p.group; }))
+    for (const Particle& p : particles)
+      in.group.push_back(p.group);
   return in;
 }
 
@@ -80,7 +85,7 @@ inline void append(std::vector<Particle>& to, const std::vector<Particle>& more)
 
 // n particles in the unit box of dim dimensions, numbered from first_id, with smoothing lengths
 // around the value that gives each about two bonds (near percolation: many fragments of all
-// sizes); a tenth fully damaged, a twentieth inactive, materials 0 to 2.
+// sizes); a tenth fully damaged, a twentieth inactive, materials 0 to 2, in two groups.
 inline std::vector<Particle> random_cloud(int dim, int n, std::uint64_t seed,
                                           std::int64_t first_id) {
   const double unit_ball[3] = {2.0, std::numbers::pi, 4.0 * std::numbers::pi / 3.0};
@@ -100,6 +105,7 @@ inline std::vector<Particle> random_cloud(int dim, int n, std::uint64_t seed,
     p.h = h0 * (0.5 + unit(random));
     p.damage = unit(random) < 0.1 ? 1.0 : 0.5 * unit(random);
     p.active = unit(random) < 0.05 ? 0.0 : 1.0;
+    p.group = unit(random) < 0.5 ? 0 : 1;
   }
   return cloud;
 }
@@ -129,7 +135,8 @@ inline FragmentResult reference_fragments(int dim, const std::vector<Particle>& 
         const double gap = p.x[static_cast<std::size_t>(d)] - q.x[static_cast<std::size_t>(d)];
         d2 += gap * gap;
       }
-      if (intact(p) && intact(q) && std::sqrt(d2) < options.link_factor * (p.h + q.h) / 2.0) {
+      if (intact(p) && intact(q) && p.group == q.group &&
+          std::sqrt(d2) < options.link_factor * (p.h + q.h) / 2.0) {
         parent[root(a)] = root(b);
       }
     }

@@ -110,6 +110,42 @@ TEST(Fragments, ChainBrokenByOneFullyDamagedParticle) {
   }
 }
 
+TEST(Fragments, NoBondsBetweenGroups) {
+  // Two touching chains of 4 and 3 particles, as two bodies in contact: two fragments, however
+  // close the bodies are.
+  std::vector<Particle> set = chain(7);
+  for (std::size_t i = 4; i < set.size(); ++i)
+    set[i].group = 1;
+  const FragmentResult r = run_alone(1, set);
+  EXPECT_EQ(particle_counts(r.table), (std::vector<std::int64_t>{4, 3}));
+}
+
+TEST(Fragments, StatisticsByMaterialSeparatePiecesFromSingleParticles) {
+  // Material 0: pieces of 3 and 2 particles and two single particles; material 1: one piece.
+  auto piece = [](std::int32_t material, double mass, std::int64_t particles) {
+    Fragment f;
+    f.material = material;
+    f.mass = mass;
+    f.particles = particles;
+    return f;
+  };
+  const std::vector<Fragment> table = {piece(1, 5.0, 4), piece(0, 3.0, 3), piece(0, 1.0, 1),
+                                       piece(0, 2.0, 2), piece(0, 1.5, 1)};
+  const auto by = shard::analysis::fragments_by_material(table);
+  ASSERT_EQ(by.size(), 2u);
+  EXPECT_EQ(by[0].material, 0);
+  EXPECT_DOUBLE_EQ(by[0].mass, 7.5);
+  EXPECT_DOUBLE_EQ(by[0].largest_mass, 3.0);
+  EXPECT_EQ(by[0].pieces, 2);
+  EXPECT_DOUBLE_EQ(by[0].pieces_mass, 5.0);
+  EXPECT_EQ(by[0].dust, 2);
+  EXPECT_DOUBLE_EQ(by[0].dust_mass, 2.5);
+  EXPECT_EQ(by[1].material, 1);
+  EXPECT_EQ(by[1].pieces, 1);
+  EXPECT_EQ(by[1].dust, 0);
+  EXPECT_DOUBLE_EQ(by[1].largest_mass, 5.0);
+}
+
 TEST(Fragments, DamageThresholdDecidesWhichParticlesHaveBonds) {
   std::vector<Particle> set = chain(11);
   set[5].damage = 0.7;
@@ -234,6 +270,9 @@ TEST(Fragments, NoParticlesNoFragments) {
 TEST(Fragments, RejectsMalformedInput) {
   FragmentInput in = to_input(2, chain(3));
   in.dim = 4;
+  EXPECT_THROW(find_fragments(in, {}, MPI_COMM_SELF), std::invalid_argument);
+  in = to_input(2, chain(3));
+  in.group = {0, 1};
   EXPECT_THROW(find_fragments(in, {}, MPI_COMM_SELF), std::invalid_argument);
   in = to_input(2, chain(3));
   in.h.pop_back();

@@ -202,8 +202,9 @@ void report(const config::Config& cfg, const Debris& r) {
 // Checks common to both speeds: no particle made or lost, the sphere entirely within the active
 // box and under the velocity cut-off (its fragments hold all of it), momentum conserved to
 // round-off (the pair forces and the contact penalty are antisymmetric, on any number of ranks;
-// 6e-15 and 7e-15 measured, 2026-12), the energy error of the whole run within 5% (1.4-1.9%
-// measured, gained in the penalty contact at the impact: 2.5e-6 without it), and
+// 9e-15 and 8e-15 measured, 2026-12), the energy error of the whole run within 5e-3 (the
+// fracture issue's bound; 1.4e-4 and 9.4e-5 measured since the penalty's work is booked to the
+// internal energy, 1.4-1.9% before), and
 // the sphere slowed by the plate but not stopped. Taking along the PMMA column it sweeps out,
 // pi R^2 t rho = 0.12 of its mass, would leave it 0.89 of the impact speed; 0.8 allows about
 // twice that column.
@@ -213,7 +214,7 @@ void check_common(const config::Config& cfg, const Debris& r) {
   EXPECT_NEAR(r.mass_final / r.mass_initial, 1.0, 1e-12);
   EXPECT_NEAR(r.sphere_active_mass / r.sphere_mass, 1.0, 1e-12);
   EXPECT_LT(r.momentum_error, 1e-12);
-  EXPECT_LT(r.energy_error, 0.05);
+  EXPECT_LT(r.energy_error, 5e-3);
   EXPECT_LT(r.velocity, v0);
   EXPECT_GT(r.velocity, 0.8 * v0);
 }
@@ -241,8 +242,8 @@ TEST(SteelSphere, IntactAt3000AndBrokenAt4570AtCiResolution) {
   // 12.7 spacings across, the outer particle layer is 1 - (1 - 2 / 12.7)^3 = 40% of the sphere,
   // its front half 20%: losing that leaves 0.8 in one piece, and the core and the rear
   // hemisphere, which the tension of the impact reaches last and weakest, (nearly) undamaged.
-  EXPECT_GT(a.largest, 0.7);       // measured 0.851 (2026-12)
-  EXPECT_LT(a.core_damaged, 0.25); // 0.007
+  EXPECT_GT(a.largest, 0.7);       // measured 0.910 (2026-12)
+  EXPECT_LT(a.core_damaged, 0.25); // 0.0068
   EXPECT_LT(a.rear_damaged, 0.05); // 0
 
   // 4.57 km/s: the sphere breaks through its centre (most of the core fully damaged); the
@@ -250,8 +251,8 @@ TEST(SteelSphere, IntactAt3000AndBrokenAt4570AtCiResolution) {
   // broken into far more fragments, with far more of its mass fully damaged, than at 3.0 km/s (one
   // of the seed's ~440 fragments would hold 2.4 particles here: the count is compared between the
   // speeds, not matched).
-  EXPECT_LT(b.largest, 0.6);                         // measured 0.482 (2026-12)
-  EXPECT_GT(b.core_damaged, 0.5);                    // 0.980
-  EXPECT_GT(b.fragments, 2 * a.fragments);           // 528 against 141
-  EXPECT_GT(b.fully_damaged, 2.0 * a.fully_damaged); // 0.486 against 0.124
+  EXPECT_LT(b.largest, 0.6);                         // measured 0.498 (2026-12)
+  EXPECT_GT(b.core_damaged, 0.5);                    // 0.986
+  EXPECT_GT(b.fragments, 2 * a.fragments);           // 518 against 95
+  EXPECT_GT(b.fully_damaged, 2.0 * a.fully_damaged); // 0.466 against 0.090
 }

@@ -4,7 +4,9 @@
 // their mean smoothing length; a fragment is a connected component of this bond graph, the
 // friends-of-friends definition used for SPH fragment analysis (Benz & Asphaug 1995, Comput. Phys.
 // Commun. 87; Michel et al. 2001, Science 294). A fully damaged particle has no bonds and is a
-// fragment of its own; inactive particles belong to none.
+// fragment of its own; inactive particles belong to none. Particles of different groups (the
+// bodies of a run with contact, which meet only at an interface that carries no tension) are
+// never bonded.
 #include <mpi.h>
 
 #include <array>
@@ -24,6 +26,7 @@ struct FragmentInput {
   int dim = 3;
   std::vector<std::int64_t> id; // global ids, unique over all ranks
   std::vector<std::int32_t> material;
+  std::vector<std::int32_t> group; // empty: one group
   std::vector<double> x, v, m, h, damage, active;
 };
 
@@ -40,11 +43,27 @@ struct Fragment {
 // Collective over comm. Returns the full table (same on every rank), ordered by fragment id,
 // and fills `fragment_of` (if not null) with the fragment id of each local particle (-1 for
 // inactive). A massless fragment has zero centre and velocity. Inconsistent input on any rank
-// (dim outside 1..3, field sizes that do not match id) makes every rank throw
-// std::invalid_argument.
+// (dim outside 1..3, field sizes that do not match id, a group that is neither empty nor of id's
+// size) makes every rank throw std::invalid_argument.
 std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOptions& options,
                                      MPI_Comm comm,
                                      std::vector<std::int64_t>* fragment_of = nullptr);
+
+// What the fragments of one material are, in the terms experiments are compared in: the pieces
+// of two or more particles are fragments proper; a piece of a single particle (a fully damaged
+// or isolated particle) is below the resolution, the "dust", and counted apart.
+struct MaterialFragments {
+  std::int32_t material = 0;
+  double mass = 0.0;         // kg, of all its fragments
+  double largest_mass = 0.0; // kg, its most massive fragment
+  std::int64_t pieces = 0;   // fragments of two or more particles
+  double pieces_mass = 0.0;  // kg, their mass
+  std::int64_t dust = 0;     // fragments of one particle
+  double dust_mass = 0.0;    // kg, their mass
+};
+
+// The statistics of each material that has a fragment in `fragments`, by material index.
+std::vector<MaterialFragments> fragments_by_material(const std::vector<Fragment>& fragments);
 
 // CSV: header line "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles" then one
 // row per fragment, %.17g numbers. Throws std::runtime_error naming the path on failure. Call on

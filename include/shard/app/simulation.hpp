@@ -6,8 +6,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "shard/analysis/conservation.hpp"
+#include "shard/analysis/fragments.hpp"
 #include "shard/app/checkpoint.hpp"
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
@@ -56,6 +58,7 @@ struct RunSummary {
   double largest_fragment_mass = 0.0; // kg, the most massive fragment
   std::int64_t largest_fragment_particles = 0;
   std::string fragment_table; // the CSV written at the end ("" without output)
+  std::vector<analysis::MaterialFragments> material_fragments; // by material index
 };
 
 // Asks a running simulation to write a checkpoint and stop at the end of the current step
