@@ -42,6 +42,11 @@ template <class Make> int simulate(const std::string& what, Make make, int rank)
     if (rank == 0)
       std::cerr << what << ": " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const shard::config::DeckError& e) {
+    // Found at setup, e.g. a [[probe]] that catches no particle; names file:line:col.
+    if (rank == 0)
+      std::cerr << e.what() << "\n";
+    return exit_bad_input;
   }
   return 0;
 }
@@ -121,6 +126,8 @@ int run(int argc, char** argv, int rank) {
   shard::config::Config cfg;
   try {
     cfg = shard::config::load_deck(deck);
+    if (check)
+      shard::app::check_probes(cfg); // the probes' particles, as the run would choose them
   } catch (const shard::config::DeckError& e) {
     if (rank == 0)
       std::cerr << e.what() << "\n";

@@ -14,6 +14,7 @@
 #include "shard/io/fragment_table.hpp"
 #include "shard/io/hdf5_dump.hpp"
 #include "shard/io/history.hpp"
+#include "shard/io/probe_file.hpp"
 #include "shard/io/xdmf.hpp"
 #include "shard/setup/problem_setup.hpp"
 #include "shard/version.hpp"
@@ -34,6 +35,7 @@ struct Simulation::Output {
   std::string dir, basename;
   std::unique_ptr<io::HistoryWriter> history;
   std::unique_ptr<io::XdmfSeries> xdmf;
+  std::vector<std::unique_ptr<io::ProbeWriter>> probes; // in deck order
   std::vector<std::string> fields;
   int dumps = 0;
 };
@@ -131,6 +133,7 @@ Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
       store_(config::dimension(cfg_.run.geometry)) {
   setup::register_fields(cfg_, store_);
   setup::build_particles(cfg_, store_);
+  select_probes(store_);
   domain_.distribute_initial(store_);
   propagator_ = integrate::make_propagator(cfg_, store_, domain_);
   open_output(nullptr);
@@ -140,6 +143,13 @@ Simulation::Simulation(Checkpoint checkpoint, MPI_Comm comm, RunOptions options)
     : cfg_(std::move(checkpoint.cfg)), options_(options), domain_(comm),
       store_(config::dimension(cfg_.run.geometry)) {
   setup::register_fields(cfg_, store_);
+  if (!cfg_.probes.empty()) {
+    // The probes' particles are those of the initial lattice, which depends only on the deck.
+    core::ParticleStore initial(config::dimension(cfg_.run.geometry));
+    setup::register_fields(cfg_, initial);
+    setup::build_particles(cfg_, initial);
+    select_probes(initial);
+  }
   start_from(checkpoint);
   resumed_ = true;
   resume_ = checkpoint.state;
@@ -162,6 +172,60 @@ void Simulation::start_from(const Checkpoint& checkpoint) {
   }
   propagator_ = integrate::make_propagator(cfg_, store_, domain_);
   propagator_->restore_state(checkpoint.state.propagator);
+}
+
+void check_probes(const config::Config& cfg) {
+  if (cfg.probes.empty())
+    return;
+  core::ParticleStore initial(config::dimension(cfg.run.geometry));
+  setup::register_fields(cfg, initial);
+  setup::build_particles(cfg, initial);
+  for (const auto& probe : cfg.probes)
+    (void)analysis::select_probe_particles(cfg, probe, initial);
+}
+
+void Simulation::select_probes(const core::ParticleStore& initial) {
+  probe_sets_.clear();
+  for (const auto& probe : cfg_.probes)
+    probe_sets_.push_back(analysis::select_probe_particles(cfg_, probe, initial));
+  probe_records_.assign(cfg_.probes.size(), {});
+}
+
+void Simulation::sample_probes(std::int64_t step, double t, double t_prev, bool all) {
+  const double tiny = 1e-12 * cfg_.run.end_time;
+  for (std::size_t k = 0; k < probe_sets_.size(); ++k) {
+    const double every = cfg_.probes[k].every;
+    // Every step, or the first step at or past each multiple of `every`.
+    const bool due =
+        all || every <= 0.0 || std::floor((t + tiny) / every) > std::floor((t_prev + tiny) / every);
+    if (!due)
+      continue;
+    const auto sample = analysis::measure_probe(probe_sets_[k], cfg_.probes[k].direction, store_,
+                                                step, t, domain_.comm());
+    probe_records_[k].push_back(sample);
+    if (output_) {
+      const double t0 = MPI_Wtime();
+      output_->probes[k]->write(sample);
+      io_seconds_ += MPI_Wtime() - t0;
+    }
+  }
+}
+
+void Simulation::report_probes(RunSummary& sum) {
+  for (std::size_t k = 0; k < cfg_.probes.size(); ++k) {
+    const auto& probe = cfg_.probes[k];
+    const auto& record = probe_records_[k];
+    const auto& material = cfg_.materials[static_cast<std::size_t>(probe_sets_[k].material)];
+    auto report = analysis::report_probe(probe, material, record,
+                                         record.empty() ? 0.0 : record.front().sound_speed);
+    if (output_) {
+      report.file = output_->probes[k]->path();
+      const fs::path summary =
+          fs::path(output_->dir) / (output_->basename + "_probe_" + probe.name + "_summary.txt");
+      io::write_probe_summary(domain_.comm(), summary.string(), report);
+    }
+    sum.probes.push_back(report);
+  }
 }
 
 namespace {
@@ -237,6 +301,17 @@ void Simulation::open_output(const RunState* resume) {
   output_->xdmf = std::make_unique<io::XdmfSeries>(
       domain_.comm(), (fs::path(output_->dir) / (output_->basename + ".xdmf")).string(),
       std::move(earlier));
+  // The probes' records: a restart keeps the rows up to its checkpoint's step and continues.
+  std::optional<std::int64_t> resume_step;
+  if (resume != nullptr)
+    resume_step = resume->step;
+  for (std::size_t k = 0; k < cfg_.probes.size(); ++k) {
+    const fs::path csv =
+        fs::path(output_->dir) / (output_->basename + "_probe_" + cfg_.probes[k].name + ".csv");
+    output_->probes.push_back(
+        std::make_unique<io::ProbeWriter>(domain_.comm(), csv.string(), resume_step));
+    probe_records_[k] = output_->probes.back()->record();
+  }
 }
 
 std::string Simulation::diagnostic_dump(double time, std::int64_t step, double dt) {
@@ -444,6 +519,7 @@ RunSummary Simulation::run() {
   } else {
     write_dump(t, step);
     history_row(step, t, 0.0);
+    sample_probes(step, t, t, true);
   }
   double last_progress_wall = 0.0;
   std::int64_t last_progress_step = step;
@@ -482,9 +558,13 @@ RunSummary Simulation::run() {
                                       ", t = " + scientific(t + dt) + " s: " + e.what() +
                                       diagnostic_dump(t + dt, step + 1, dt));
     }
+    const double t_prev = t;
     t += dt;
     ++step;
     history_row(step, t, dt);
+    // The last step of the run always has its probe samples.
+    sample_probes(step, t, t_prev,
+                  !(t < end - tiny && (cfg_.run.max_steps < 0 || step < cfg_.run.max_steps)));
     if (t >= next_dump - tiny) {
       write_dump(t, step);
       while (next_dump <= t + tiny)
@@ -549,6 +629,8 @@ RunSummary Simulation::run() {
     write_dump(t, step);
   if (!sum.stopped && config::reports_fragments(cfg_))
     report_fragments(t, step, sum);
+  if (!sum.stopped)
+    report_probes(sum);
   if (!sum.stopped && output_ && domain_.is_root())
     std::ofstream(fs::path(output_->dir) / "finished") << "step " << step << " time " << t << "\n";
 
@@ -601,6 +683,24 @@ RunSummary Simulation::run() {
                   static_cast<long long>(sum.fragments), sum.largest_fragment_mass,
                   static_cast<long long>(sum.largest_fragment_particles),
                   sum.fragment_table.empty() ? "" : " -> ", sum.fragment_table.c_str());
+    for (const auto& p : sum.probes) {
+      const auto& pb = p.pullback;
+      if (!pb.has_peak)
+        std::printf("  probe %s: no positive velocity in %lld samples\n", p.name.c_str(),
+                    static_cast<long long>(p.samples));
+      else if (!pb.has_pullback)
+        std::printf("  probe %s: peak %.4g m/s at %.4e s, no pull-back\n", p.name.c_str(),
+                    pb.peak_velocity, pb.peak_time);
+      else
+        std::printf("  probe %s: peak %.4g m/s at %.4e s, pull-back to %.4g m/s at %.4e s, "
+                    "du = %.4g m/s, spall strength 0.5 rho0 c0 du = %.4g GPa (rho0 %.6g kg/m^3, "
+                    "c0 %.6g m/s%s)\n",
+                    p.name.c_str(), pb.peak_velocity, pb.peak_time, pb.pullback_velocity,
+                    pb.pullback_time, pb.pullback, p.spall_strength / 1e9, p.density, p.sound_speed,
+                    p.eos_sound_speed ? "" : ", of the particles at t = 0");
+      if (!p.file.empty())
+        std::printf("    -> %s\n", p.file.c_str());
+    }
     if (sum.deactivated > 0)
       std::printf("  %lld particle(s) became inert free-flyers (active box, velocity cut-off)\n",
                   static_cast<long long>(sum.deactivated));

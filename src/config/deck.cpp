@@ -53,12 +53,13 @@ std::string format_what(const std::string& path, SourcePosition where, const std
 // ---------------------------------------------------------------------------------------------
 // Top level
 
-constexpr std::array<std::string_view, 12> top_level_keys{
-    "run",     "sph",       "time",     "output", "parallel",       "checkpoint",
-    "contact", "fragments", "material", "body",   "energy_deposit", "boundary"};
+constexpr std::array<std::string_view, 13> top_level_keys{
+    "run",       "sph",      "time", "output",         "parallel", "checkpoint", "contact",
+    "fragments", "material", "body", "energy_deposit", "boundary", "probe"};
 
 bool is_array_section(std::string_view name) {
-  return name == "material" || name == "body" || name == "energy_deposit" || name == "boundary";
+  return name == "material" || name == "body" || name == "energy_deposit" || name == "boundary" ||
+         name == "probe";
 }
 
 std::string header_of(std::string_view name, bool array) {
@@ -93,9 +94,9 @@ void check_top_level_keys(const DeckContext& deck, const toml::table& root) {
     } else {
       message +=
           "; a deck has the tables [run], [sph], [time], [output], [parallel], [checkpoint], "
-          "[contact], "
+          "[contact], [fragments], "
           "[[material]], "
-          "[[body]], [[energy_deposit]] and [[boundary]]";
+          "[[body]], [[energy_deposit]], [[boundary]] and [[probe]]";
     }
     deck.fail(key->source(), message);
   }
@@ -1087,6 +1088,55 @@ std::vector<Boundary> read_boundaries(const std::vector<TableReader>& tables) {
   return boundaries;
 }
 
+// ---------------------------------------------------------------------------------------------
+// [[probe]]
+
+std::vector<Probe> read_probes(const std::vector<TableReader>& tables,
+                               const std::vector<Body>& bodies) {
+  std::vector<Probe> probes;
+  std::vector<int> name_line;
+  for (const auto& t : tables) {
+    t.allow_only({"name", "point", "direction", "radius", "body", "every"});
+    Probe p;
+    p.where = t.where();
+    p.name = t.required_string("name");
+    const toml::node& name_node = *t.find("name");
+    for (const char c : p.name) {
+      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_';
+      if (!ok) {
+        t.fail(name_node, "key 'name' in [[probe]] names the probe's files and may hold only "
+                          "letters, digits, '-' and '_', got " +
+                              toml_string(p.name));
+      }
+    }
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      if (probes[k].name == p.name) {
+        t.fail(name_node, "a [[probe]] named " + toml_string(p.name) +
+                              " is already defined at line " + std::to_string(name_line[k]) +
+                              "; probe names must be unique");
+      }
+    }
+    p.point = t.required_position("point");
+    t.require("direction");
+    p.direction = *t.direction("direction");
+    p.radius = t.number("radius", greater_than(0.0));
+    if (const auto body = t.integer("body", at_least(0))) {
+      if (*body >= static_cast<std::int64_t>(bodies.size())) {
+        t.fail(*t.find("body"), "key 'body' in [[probe]] is an index into the " +
+                                    std::to_string(bodies.size()) + " [[body]] table(s), 0 to " +
+                                    std::to_string(bodies.size() - 1) + ", got " +
+                                    std::to_string(*body));
+      }
+      p.body = static_cast<int>(*body);
+    }
+    p.every = t.number_or("every", p.every, greater_than(0.0));
+    name_line.push_back(position_of(name_node.source().begin).line);
+    probes.push_back(std::move(p));
+  }
+  return probes;
+}
+
 // TOML allows non-ASCII characters only inside strings and comments (keys, numbers, booleans,
 // dates and whitespace are ASCII). Rejecting them everywhere else before toml++ sees the text
 // also keeps clear of toml++ 3.3's classification of non-ASCII whitespace, which is undefined
@@ -1292,6 +1342,7 @@ Config parse_deck(std::string_view text, const std::string& path_for_messages) {
   config.bodies = read_bodies(array_section(deck, root, "body", true), config.materials);
   config.deposits = read_deposits(array_section(deck, root, "energy_deposit", false));
   config.boundaries = read_boundaries(array_section(deck, root, "boundary", false));
+  config.probes = read_probes(array_section(deck, root, "probe", false), config.bodies);
   return config;
 }
 

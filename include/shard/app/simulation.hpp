@@ -8,6 +8,7 @@
 #include <string>
 
 #include "shard/analysis/conservation.hpp"
+#include "shard/analysis/free_surface_probe.hpp"
 #include "shard/app/checkpoint.hpp"
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
@@ -56,7 +57,14 @@ struct RunSummary {
   double largest_fragment_mass = 0.0; // kg, the most massive fragment
   std::int64_t largest_fragment_particles = 0;
   std::string fragment_table; // the CSV written at the end ("" without output)
+  // The pull-back analysis of every [[probe]], in deck order (empty when the run stopped to be
+  // continued).
+  std::vector<analysis::ProbeReport> probes;
 };
+
+// Chooses the particles of every [[probe]] of `cfg` from its initial lattice, as a run does,
+// and throws config::DeckError for a probe that finds none (for `shard --check`).
+void check_probes(const config::Config& cfg);
 
 // Asks a running simulation to write a checkpoint and stop at the end of the current step
 // (async-signal-safe: for SIGTERM and SIGUSR1 handlers).
@@ -73,6 +81,11 @@ public:
   // Before run(): lets a caller set an initial state the deck cannot express (tests).
   core::ParticleStore& mutable_store() { return store_; }
   const config::Config& config() const { return cfg_; }
+  // The samples of every [[probe]] so far (on a restart, from the start of the run), in deck
+  // order; every rank holds them.
+  const std::vector<std::vector<analysis::ProbeSample>>& probe_records() const {
+    return probe_records_;
+  }
 
 private:
   void open_output(const RunState* resume);
@@ -86,6 +99,13 @@ private:
   // Collective: writes every field of the failed state; returns the note for the message.
   std::string diagnostic_dump(double time, std::int64_t step, double dt);
   analysis::Totals global_totals() const;
+  // The probes' particles from the complete initial lattice `initial`.
+  void select_probes(const core::ParticleStore& initial);
+  // Collective: a sample of every probe that is due at (step, t), t_prev the time of the step
+  // before; every probe when `all`.
+  void sample_probes(std::int64_t step, double t, double t_prev, bool all);
+  // Collective: the reports of the probes into the summary, their summary files and lines.
+  void report_probes(RunSummary& sum);
 
   config::Config cfg_;
   RunOptions options_;
@@ -101,6 +121,8 @@ private:
   int checkpoints_written_ = 0;
   std::string last_checkpoint_;
   double checkpoint_seconds_ = 0.0; // the longest checkpoint write so far
+  std::vector<analysis::ProbeSet> probe_sets_;
+  std::vector<std::vector<analysis::ProbeSample>> probe_records_;
 };
 
 } // namespace shard::app

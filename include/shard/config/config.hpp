@@ -338,6 +338,19 @@ struct FragmentSection {
   bool at_dumps = false;         // also a table at every dump
 };
 
+// A free-surface velocity probe (deck section [[probe]]), the VISAR or PDV spot of an
+// experiment: a Lagrangian set of particles chosen at t = 0 whose mass-weighted mean velocity
+// along `direction` the run records (analysis/free_surface_probe.hpp).
+struct Probe {
+  std::string name;             // unique; letters, digits, '-' and '_' (it names the files)
+  Vec3 point{0, 0, 0};          // m, in the run's geometry ((r, z) in r-z)
+  Vec3 direction{0, 0, 1};      // unit vector of the measured velocity component
+  std::optional<double> radius; // m, > 0: the particles within it at t = 0; absent: the nearest
+  std::optional<int> body;      // index into [[body]]: only that body's particles; absent: any
+  double every = 0.0;           // s between samples, 0: every step
+  SourcePosition where;
+};
+
 struct Config {
   std::string deck_path;
   std::string deck_text; // stored verbatim in every output file
@@ -353,6 +366,7 @@ struct Config {
   std::vector<Body> bodies;
   std::vector<EnergyDeposit> deposits;
   std::vector<Boundary> boundaries;
+  std::vector<Probe> probes;
 };
 
 // Whether the run needs the stress-tensor form of the equations: a material with strength or
