@@ -4,6 +4,7 @@
 // plane against the wave-timing crossing of the releases. The production resolution of the
 // decks runs in tools/validate (SpallBenchmarkValidation).
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "shard/analysis/free_surface_probe.hpp"
 #include "shard/config/deck.hpp"
 #include "verification_support.hpp"
 
@@ -19,8 +21,12 @@ using namespace shard;
 namespace {
 
 struct SpallResult {
-  double peak_velocity = 0.0;     // m/s, first maximum of the axis free-surface velocity
-  double pullback_velocity = 0.0; // m/s, the minimum that follows it
+  // The deck's probe "rear" (the axis particle of the target's rear face, z velocity) and its
+  // pull-back analysis (analysis::analyse_pullback): the first maximum of the free-surface
+  // velocity, the minimum that follows it, and 0.5 rho0 c0 du.
+  double peak_velocity = 0.0;     // m/s
+  double pullback_velocity = 0.0; // m/s
+  double strength = 0.0;          // Pa
   // m, z of the first fully damaged target particle near the axis; -1 while there is none
   double spall_depth = -1.0;
   double damaged_fraction = 0.0; // of the target's particles near the axis, fully damaged
@@ -41,30 +47,16 @@ SpallResult run_spall(config::Config cfg, double spacing) {
   for (auto& b : cfg.bodies)
     b.spacing = spacing;
   SpallResult out;
-  bool past_peak = false;
-  double axis_rear = -1.0; // z of the axis particle at the target's rear face
-  std::int64_t rear_id = -1;
+  // The probe as a run samples it: its particles chosen from the initial lattice (all of it on
+  // one rank), a sample after the setup and after every step.
+  const config::Probe& probe = cfg.probes.at(0);
+  analysis::ProbeSet rear;
+  std::int64_t step = 0;
+  std::vector<analysis::ProbeSample> record;
   verification::run_observed(cfg, [&](const core::ParticleStore& s, double t) {
-    if (t == 0.0) {
-      for (std::size_t i = 0; i < s.n_real(); ++i)
-        if (s.x[2 * i] < spacing && s.x[2 * i + 1] > axis_rear) {
-          axis_rear = s.x[2 * i + 1];
-          rear_id = s.id[i];
-        }
-      out.pullback_velocity = 1e300;
-    }
-    for (std::size_t i = 0; i < s.n_real(); ++i) {
-      if (s.id[i] != rear_id)
-        continue;
-      const double v = s.v[2 * i + 1];
-      if (!past_peak && v < out.peak_velocity - 0.05 * std::abs(out.peak_velocity) &&
-          out.peak_velocity > 0.0)
-        past_peak = true;
-      if (!past_peak)
-        out.peak_velocity = std::max(out.peak_velocity, v);
-      else
-        out.pullback_velocity = std::min(out.pullback_velocity, v);
-    }
+    if (t == 0.0)
+      rear = analysis::select_probe_particles(cfg, probe, s);
+    record.push_back(analysis::measure_probe(rear, probe.direction, s, step++, t, MPI_COMM_WORLD));
     double n = 0.0, full = 0.0;
     for (std::size_t i = 0; i < s.n_real(); ++i) {
       if (s.x[2 * i] > 5e-3 || s.body[i] != 1.0)
@@ -99,12 +91,20 @@ SpallResult run_spall(config::Config cfg, double spacing) {
       out.band_centre = z_sum / count;
     }
   });
+  const auto& material = cfg.materials[static_cast<std::size_t>(rear.material)];
+  const auto report = analysis::report_probe(probe, material, record, record.front().sound_speed);
+  EXPECT_TRUE(report.pullback.has_pullback) << cfg.run.title;
+  EXPECT_TRUE(report.eos_sound_speed); // c0 = 4578 m/s of the linear Us-Up
+  out.peak_velocity = report.pullback.peak_velocity;
+  out.pullback_velocity = report.pullback.pullback_velocity;
+  out.strength = report.spall_strength;
   return out;
 }
 
-// Novikov's acoustic estimate of the spall strength from the pull-back, 0.5 rho0 c0 du.
+// The acoustic estimate of the spall strength from the pull-back, 0.5 rho0 c0 du (Novikov,
+// Chernov & Astakhov 1966; Romanchenko & Stepanov 1980), of the probe's material.
 double spall_strength(const SpallResult& r) {
-  return 0.5 * 7830.0 * 4578.0 * (r.peak_velocity - r.pullback_velocity);
+  return r.strength;
 }
 
 void report(const char* what, const SpallResult& r) {
@@ -112,8 +112,8 @@ void report(const char* what, const SpallResult& r) {
   char depth[32] = "none";
   if (r.spall_depth >= 0.0)
     std::snprintf(depth, sizeof depth, "z = %.3f mm", r.spall_depth * 1e3);
-  std::printf("[measured] %s: free surface on the axis peaks at %.1f m/s, pulls back to %.1f m/s "
-              "(spall strength 0.5 rho0 c0 du = %.2f GPa); first full damage: %s; fully "
+  std::printf("[measured] %s: free surface on the axis peaks at %.4f m/s, pulls back to %.4f m/s "
+              "(spall strength 0.5 rho0 c0 du = %.4f GPa); first full damage: %s; fully "
               "damaged: %.1f%% of the target near the axis\n",
               what, r.peak_velocity, r.pullback_velocity, strength / 1e9, depth,
               100.0 * r.damaged_fraction);
