@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "shard/app/checkpoint.hpp"
@@ -194,4 +196,85 @@ TEST(Restart, BitForBitWhileDamageGrows) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
     fs::remove_all(dir);
+}
+
+namespace {
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+} // namespace
+
+TEST(Restart, ProbeFilesContinueWithoutLostOrRepeatedRows) {
+  // The disk's bottom on the axis of the impact, every step, and a 0.3 mm spot there sampled
+  // every 10 ns. A restart from the checkpoint of step 80, after a killed run had written rows
+  // past it and half a row, ends with the files of the uninterrupted run, byte for byte.
+  const std::string dir = shared_temp_dir();
+  ASSERT_FALSE(dir.empty());
+  const std::string probes = R"(
+[[probe]]
+name = "bottom"
+point = [0.0, 1.0e-4]
+direction = [0.0, -1.0]
+
+[[probe]]
+name = "spot"
+point = [0.0, 1.0e-4]
+direction = [0.0, -1.0]
+radius = 3.0e-4
+every = 1.0e-8
+)";
+  auto cfg = config::parse_deck(deck(dir + "/out") + probes, "restart.toml");
+  cfg.run.end_time = 1.0e-6;
+  app::RunOptions opt;
+  opt.progress = false;
+  app::Simulation full(cfg, MPI_COMM_WORLD, opt);
+  const auto summary = full.run();
+  ASSERT_EQ(summary.probes.size(), 2u);
+  const fs::path out = fs::path(dir) / "out";
+  std::string csv[2], report[2];
+  const char* names[2] = {"bottom", "spot"};
+  for (int k = 0; k < 2; ++k) {
+    csv[k] = file_text(out / ("restart_probe_" + std::string(names[k]) + ".csv"));
+    report[k] = file_text(out / ("restart_probe_" + std::string(names[k]) + "_summary.txt"));
+  }
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) // what a killed run leaves: half a row at the end
+    std::ofstream(out / "restart_probe_bottom.csv", std::ios::app) << "1234,5.0e-7,3";
+  MPI_Barrier(MPI_COMM_WORLD);
+  // A checkpoint holds the deck's text, with its end time; this run's shorter one is set again.
+  const std::string path = (out / "checkpoints" / app::checkpoint_name("restart", 80)).string();
+  auto checkpoint = app::read_checkpoint(path);
+  checkpoint.cfg.run.end_time = cfg.run.end_time;
+  app::Simulation again(std::move(checkpoint), MPI_COMM_WORLD, opt);
+  const auto resumed = again.run();
+  ASSERT_EQ(resumed.probes.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const auto& a = summary.probes[static_cast<std::size_t>(k)];
+    const auto& b = resumed.probes[static_cast<std::size_t>(k)];
+    EXPECT_EQ(a.samples, b.samples) << names[k];
+    EXPECT_EQ(a.pullback.peak_velocity, b.pullback.peak_velocity) << names[k];
+    EXPECT_EQ(again.probe_records()[static_cast<std::size_t>(k)].size(),
+              full.probe_records()[static_cast<std::size_t>(k)].size());
+    if (rank == 0) {
+      EXPECT_EQ(file_text(out / ("restart_probe_" + std::string(names[k]) + ".csv")), csv[k])
+          << names[k];
+      EXPECT_EQ(file_text(out / ("restart_probe_" + std::string(names[k]) + "_summary.txt")),
+                report[k])
+          << names[k];
+    }
+  }
+  if (rank == 0) {
+    std::printf("[measured] probe files after a restart from step 80 of %lld: %lld and %lld rows, "
+                "as the uninterrupted run\n",
+                static_cast<long long>(summary.steps),
+                static_cast<long long>(resumed.probes[0].samples),
+                static_cast<long long>(resumed.probes[1].samples));
+    fs::remove_all(dir);
+  }
 }
