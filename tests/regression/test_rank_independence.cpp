@@ -488,3 +488,69 @@ internal_energy = 1.0
                                 "tiny.toml");
   compare_with_single_rank(cfg, 20, round_off);
 }
+
+TEST(RankIndependence, FreeSurfaceProbeRecord) {
+  // A plastic disk on a friction wall with a 0.3 mm probe spot at its bottom: the probe's
+  // record on several ranks is the one-rank record to round-off (each particle's terms are
+  // summed in id order, whatever rank holds it).
+  const std::string text = R"(
+[run]
+title = "probe: plastic disk on a wall"
+geometry = "2d"
+end_time = 1.0e-6
+max_steps = 150
+
+[sph]
+kernel = "wendland-c2"
+h_over_dx = 1.5
+density = "continuity"
+)" + std::string(verification::copper_johnson_cook) +
+                           R"(
+[[body]]
+material = "copper"
+shape = { type = "disk", center = [0.0, 1.6e-3], radius = 1.5e-3 }
+spacing = 1.0e-4
+velocity = [50.0, -300.0]
+
+[[boundary]]
+type = "wall"
+point = [0.0, 0.0]
+normal = [0.0, 1.0]
+friction = 0.2
+
+[[probe]]
+name = "spot"
+point = [0.0, 1.0e-4]
+direction = [0.0, -1.0]
+radius = 3.0e-4
+)";
+  const auto cfg = config::parse_deck(text, "probe.toml");
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1)
+    GTEST_SKIP() << "compares several ranks with one";
+  app::RunOptions opt;
+  opt.write_output = false;
+  opt.progress = false;
+  app::Simulation world(cfg, MPI_COMM_WORLD, opt);
+  world.run();
+  if (rank != 0)
+    return;
+  app::Simulation alone(cfg, MPI_COMM_SELF, opt);
+  alone.run();
+  const auto& a = world.probe_records().at(0);
+  const auto& b = alone.probe_records().at(0);
+  ASSERT_EQ(a.size(), b.size());
+  double dv = 0.0, dx = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].step, b[k].step);
+    dv = std::max(dv, std::abs(a[k].velocity - b[k].velocity) / 300.0);
+    dx = std::max(dx, std::abs(a[k].position - b[k].position) / 3e-3);
+  }
+  std::printf("[measured] probe record on %d ranks vs 1, %zu samples: largest difference of the "
+              "velocity %.1e (of 300 m/s), of the position %.1e (of 3 mm)\n",
+              size, a.size(), dv, dx);
+  EXPECT_LT(dv, round_off);
+  EXPECT_LT(dx, round_off);
+}
