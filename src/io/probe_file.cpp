@@ -194,6 +194,7 @@ void write_probe_summary(MPI_Comm comm, const std::string& path, const analysis:
           "probe = %s\n"
           "samples = %" PRId64 "\n"
           "status = %s\n"
+          "threshold = %.17g\n"
           "peak_time = %.17g\n"
           "peak_velocity = %.17g\n"
           "pullback_time = %.17g\n"
@@ -203,7 +204,7 @@ void write_probe_summary(MPI_Comm comm, const std::string& path, const analysis:
           "sound_speed = %.17g\n"
           "sound_speed_from = %s\n"
           "spall_strength = %.17g\n",
-          r.name.c_str(), r.samples, status, p.has_peak ? p.peak_time : nan,
+          r.name.c_str(), r.samples, status, r.threshold, p.has_peak ? p.peak_time : nan,
           p.has_peak ? p.peak_velocity : nan, p.has_pullback ? p.pullback_time : nan,
           p.has_pullback ? p.pullback_velocity : nan, p.has_pullback ? p.pullback : nan, r.density,
           r.sound_speed, r.eos_sound_speed ? "eos" : "particles",

@@ -88,6 +88,7 @@ std::optional<double> bulk_sound_speed(const config::Material& material);
 struct ProbeReport {
   std::string name;
   std::int64_t samples = 0;
+  double threshold = default_pullback_threshold; // the hysteresis fraction of the analysis
   Pullback pullback;
   double density = 0.0;        // kg/m^3, rho0: the material's reference density
   double sound_speed = 0.0;    // m/s, c0: of the EOS, else the set's initial sound speed
