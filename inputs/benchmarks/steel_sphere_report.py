@@ -23,6 +23,8 @@ material is at the station; a dump taken at that time needs no extrapolation. Re
 - the cloud diameter: twice the largest distance of a fragment centre from the flight axis
   (x = y = 0), plus one particle spacing for the fragments' own size, and twice the radius
   that holds 95% of the sphere's mass;
+- the cloud's diameter and sag against the distance past the plate (10 to 160 mm), since a
+  freely flying cloud widens linearly with the distance and the station is assumed;
 - the shape: the mass-weighted mean axial position of the rim fragments (radius above half the
   largest) relative to the core (radius below a fifth of it), and the sag of the least-squares
   paraboloid z = a + b r^2 across the cloud, b R^2. A planar cloud has both small against its
@@ -104,43 +106,73 @@ def main():
           f"(of {len(csv)}); largest {big[0] / M:.4f} of the sphere mass, total "
           f"{rows['mass_kg'].sum() / M:.4f} (above 1: bonded plate material counted in)")
 
-    # Cumulative count N(>= mass) of the sphere fragments.
-    print("mass distribution, N(>= m):")
-    for q in np.logspace(np.log10(fm.min()), np.log10(fm.max()), 9):
-        print(f"  m >= {q:.3e} kg ({q / M:.2e} of the sphere): {np.count_nonzero(fm >= q * (1 - 1e-12))}")
+    # Cumulative count N(>= mass): the pieces of two or more particles, and the single particles
+    # (fully damaged or isolated: debris below the resolution) apart.
+    pieces, dust = fn > 1, fn == 1
+    print(f"pieces of two or more particles: {np.count_nonzero(pieces)} "
+          f"({fm[pieces].sum() / M:.4f} of the sphere mass); single particles: "
+          f"{np.count_nonzero(dust)} ({fm[dust].sum() / M:.4f}); Grady's estimate for the "
+          f"experiment at 4.57 km/s: about 440 fragments, one per {M / 440 / np.median(m):.1f} "
+          f"particles of this resolution")
+    print("mass distribution of the pieces of two or more particles, N(>= m):")
+    if pieces.any():
+        qs = np.logspace(np.log10(fm[pieces].min()), np.log10(fm[pieces].max()), 7)
+        for q in qs:
+            print(f"  m >= {q:.3e} kg ({q / M:.2e} of the sphere): "
+                  f"{np.count_nonzero(fm[pieces] >= q * (1 - 1e-12))}")
 
-    # Ballistic flight to the station.
-    zc, vc = (fm * fx[:, 2]).sum() / M, (fm * fv[:, 2]).sum() / M
-    target = a.plate_back + a.station
-    dt = (target - zc) / vc
-    xs = fx + fv * dt
+    def cloud(distance):
+        """The fragments carried ballistically to `distance` past the plate's back face."""
+        zc, vc = (fm * fx[:, 2]).sum() / M, (fm * fv[:, 2]).sum() / M
+        target = a.plate_back + distance
+        dt = (target - zc) / vc
+        xs = fx + fv * dt
+        r = np.hypot(xs[:, 0], xs[:, 1])
+        zrel = xs[:, 2] - target
+        r_max = r.max()
+        o = np.argsort(r)
+        r95 = r[o][np.searchsorted(np.cumsum(fm[o]) / M, 0.95)]
+        w = np.sqrt(fm)
+        A = np.stack([np.ones_like(r), r**2], 1)
+        sag = np.linalg.lstsq(A * w[:, None], zrel * w, rcond=None)[0][1] * r_max**2
+        return dict(t=t + dt, dt=dt, xs=xs, r=r, zrel=zrel, r_max=r_max, r95=r95, sag=sag,
+                    target=target, zc=zc, vc=vc, diameter=2 * r_max + dx)
+
+    # At the station.
+    c = cloud(a.station)
+    dt, xs, r, zrel, r_max, target = c["dt"], c["xs"], c["r"], c["zrel"], c["r_max"], c["target"]
     kind = "no extrapolation" if abs(dt) < 1e-9 else (
         f"ballistic extrapolation by {dt * 1e6:+.2f} us from the dump")
-    print(f"centre of mass of the sphere material: z = {zc * 1e3:.2f} mm, v_z = {vc:.1f} m/s; at "
-          f"{a.station * 1e3:.0f} mm past the plate at t = {(t + dt) * 1e6:.2f} us ({kind})")
-    r = np.hypot(xs[:, 0], xs[:, 1])
-    zrel = xs[:, 2] - target
-    r_max = r.max()
-    o = np.argsort(r)
-    r95 = r[o][np.searchsorted(np.cumsum(fm[o]) / M, 0.95)]
-    print(f"debris-cloud diameter: {(2 * r_max + dx) * 1e3:.1f} mm (largest radius of a fragment "
+    print(f"centre of mass of the sphere material: z = {c['zc'] * 1e3:.2f} mm, "
+          f"v_z = {c['vc']:.1f} m/s; at {a.station * 1e3:.0f} mm past the plate at "
+          f"t = {c['t'] * 1e6:.2f} us ({kind})")
+    print(f"debris-cloud diameter: {c['diameter'] * 1e3:.1f} mm (largest radius of a fragment "
           f"centre, plus one spacing {dx * 1e3:.3f} mm); 95% of the mass within a diameter of "
-          f"{2 * r95 * 1e3:.1f} mm")
+          f"{2 * c['r95'] * 1e3:.1f} mm")
 
     # Shape: rim against core, and the sag of a paraboloid fit.
     rim, core = r > 0.5 * r_max, r < 0.2 * r_max
     z_rim = (fm[rim] * zrel[rim]).sum() / fm[rim].sum() if rim.any() else np.nan
     z_core = (fm[core] * zrel[core]).sum() / fm[core].sum() if core.any() else np.nan
-    w = np.sqrt(fm)
-    A = np.stack([np.ones_like(r), r**2], 1)
-    coef = np.linalg.lstsq(A * w[:, None], zrel * w, rcond=None)[0]
-    sag = coef[1] * r_max**2
     lo, hi = np.percentile(zrel, [5, 95])
     print(f"shape: rim (r > {0.5 * r_max * 1e3:.1f} mm, {rim.sum()} fragments, "
           f"{fm[rim].sum() / M:.3f} of the mass) at {(z_rim - z_core) * 1e3:+.2f} mm from the core "
-          f"(r < {0.2 * r_max * 1e3:.1f} mm); paraboloid sag over the radius {sag * 1e3:+.2f} mm; "
+          f"(r < {0.2 * r_max * 1e3:.1f} mm); paraboloid sag over the radius {c['sag'] * 1e3:+.2f} mm; "
           f"axial extent (5-95% of fragments) {(hi - lo) * 1e3:.1f} mm; "
-          f"sag / diameter {sag / (2 * r_max + dx):+.3f}")
+          f"sag / diameter {c['sag'] / c['diameter']:+.3f}")
+
+    # The cloud against the distance flown: free flight makes the diameter grow linearly, from
+    # the fragments' lateral velocities, so a diameter is only comparable at a known distance.
+    # Distances the cloud passed before the dump are left out: it was not yet flying freely.
+    print("the cloud against the distance past the plate (ballistic from the dump; distances "
+          "passed before the dump left out):")
+    print("  distance (mm)  time (us)  diameter (mm)  95% of the mass (mm)  sag / diameter")
+    for d in (10e-3, 20e-3, 40e-3, 80e-3, 120e-3, 160e-3):
+        k = cloud(d)
+        if k["dt"] < -1e-9:
+            continue
+        print(f"  {d * 1e3:13.0f}  {k['t'] * 1e6:9.2f}  {k['diameter'] * 1e3:13.1f}  "
+              f"{2 * k['r95'] * 1e3:20.1f}  {k['sag'] / k['diameter']:+14.3f}")
 
     if a.plot:
         import matplotlib
