@@ -184,3 +184,42 @@ TEST(SpallBenchmarkValidation, SteelPlatesAtTheDecksResolution) {
     check(cfg, speed, run_spall(cfg, spacing), cfg.sph.h_over_dx * spacing);
   }
 }
+
+// The incipient-spall velocity: the lowest impact speed at which the target spalls, found by
+// bisection between the decks' 150 m/s (no spall) and 250 m/s (spall) to 5 m/s, at CI
+// resolution and at the decks'. "Spalls": a target particle near the axis is fully damaged at
+// the end of the run. At the lowest speed that spalls, the tension the pull-back measures must
+// lie in the threshold band widened by the 10% uncertainty of the acoustic estimate (2.43 to
+// 3.63 GPa), as at 250 m/s: the plates spall when the releases' tension first reaches the
+// weakest thresholds (2.7 GPa), not by an artefact of the growth law.
+TEST(SpallBenchmarkValidation, IncipientSpallVelocity) {
+  for (const double spacing : {0.25e-3, 0.1e-3}) {
+    const auto deck = benchmark_deck("spall_steel_plates_rz_250");
+    auto at = [&](double speed) {
+      auto cfg = deck;
+      cfg.bodies[0].velocity[1] = speed;
+      return run_spall(cfg, spacing);
+    };
+    double lo = 150.0, hi = 250.0;
+    ASSERT_LT(at(lo).spall_depth, 0.0) << "150 m/s spalls at " << spacing;
+    SpallResult upper = at(hi);
+    ASSERT_GT(upper.spall_depth, 0.0) << "250 m/s does not spall at " << spacing;
+    while (hi - lo > 5.0) {
+      const double mid = 0.5 * (lo + hi);
+      const SpallResult r = at(mid);
+      if (r.spall_depth > 0.0) {
+        hi = mid;
+        upper = r;
+      } else {
+        lo = mid;
+      }
+    }
+    std::printf("[measured] incipient spall at dx = %.2f mm: between %.2f and %.2f m/s; at "
+                "%.2f m/s the pull-back gives %.3f GPa, full damage first at z = %.3f mm, %.2f%% "
+                "of the target fully damaged\n",
+                spacing * 1e3, lo, hi, hi, upper.strength / 1e9, upper.spall_depth * 1e3,
+                100.0 * upper.target_mass_damaged);
+    EXPECT_GT(upper.strength, 2.43e9) << spacing;
+    EXPECT_LT(upper.strength, 3.63e9) << spacing;
+  }
+}
