@@ -690,7 +690,10 @@ DamageParameters read_damage(const TableReader& t, const StrengthParameters& str
     }
     if (const auto n = t.integer("max_flaws", interval(1.0, closed_end, 100000.0, closed_end)))
       g.max_flaws = static_cast<int>(*n);
-    g.flaw_limiter = t.boolean("flaw_limiter").value_or(g.flaw_limiter);
+    // The limiter is Benz & Asphaug's, for their seeding, where a particle's kept flaws are all
+    // its flaws; SPHSF keeps only the weakest max_flaws of about flaw_density V (theory manual,
+    // section 13.2).
+    g.flaw_limiter = t.boolean("flaw_limiter").value_or(g.seeding == FlawSeeding::benz_asphaug);
     break;
   }
   case DamageType::cagnoux_glenn: {

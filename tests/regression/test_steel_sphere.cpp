@@ -44,6 +44,7 @@ struct Debris {
   double core_damaged = 0.0, rear_damaged = 0.0;
   double velocity = 0.0; // m/s, axial velocity of the sphere's centre of mass
   double momentum_error = 0.0, energy_error = 0.0;
+  std::vector<analysis::Fragment> table; // the sphere's fragments
 };
 
 double global_sum(double x) {
@@ -160,9 +161,9 @@ Debris run_sphere(const config::Config& cfg) {
   analysis::FragmentOptions options;
   options.link_factor = cfg.fragments.link_factor;
   options.damage_threshold = cfg.fragments.damage_threshold;
-  const auto table = analysis::find_fragments(in, options, MPI_COMM_WORLD);
-  out.fragments = static_cast<std::int64_t>(table.size());
-  for (const auto& f : table) {
+  out.table = analysis::find_fragments(in, options, MPI_COMM_WORLD);
+  out.fragments = static_cast<std::int64_t>(out.table.size());
+  for (const auto& f : out.table) {
     out.largest = std::max(out.largest, f.mass / out.sphere_mass);
     if (f.particles > 1)
       ++out.pieces;
@@ -202,7 +203,7 @@ void report(const config::Config& cfg, const Debris& r) {
 // Checks common to both speeds: no particle made or lost, the sphere entirely within the active
 // box and under the velocity cut-off (its fragments hold all of it), momentum conserved to
 // round-off (the pair forces and the contact penalty are antisymmetric, on any number of ranks;
-// 9e-15 and 8e-15 measured, 2026-12), the energy error of the whole run within 5e-3 (the
+// 8e-15 and 7e-15 measured, 2026-12), the energy error of the whole run within 5e-3 (the
 // fracture issue's bound; 1.4e-4 and 9.4e-5 measured since the penalty's work is booked to the
 // internal energy, 1.4-1.9% before), and
 // the sphere slowed by the plate but not stopped. Taking along the PMMA column it sweeps out,
@@ -242,17 +243,74 @@ TEST(SteelSphere, IntactAt3000AndBrokenAt4570AtCiResolution) {
   // 12.7 spacings across, the outer particle layer is 1 - (1 - 2 / 12.7)^3 = 40% of the sphere,
   // its front half 20%: losing that leaves 0.8 in one piece, and the core and the rear
   // hemisphere, which the tension of the impact reaches last and weakest, (nearly) undamaged.
-  EXPECT_GT(a.largest, 0.7);       // measured 0.910 (2026-12)
-  EXPECT_LT(a.core_damaged, 0.25); // 0.0068
+  EXPECT_GT(a.largest, 0.7);       // measured 0.930 (2026-12)
+  EXPECT_LT(a.core_damaged, 0.25); // 0
   EXPECT_LT(a.rear_damaged, 0.05); // 0
 
   // 4.57 km/s: the sphere breaks through its centre (most of the core fully damaged); the
-  // largest piece is at most about the rear hemisphere (0.5 of the mass; below 0.6). It is
+  // largest piece is the rear cap with part of the rest (a regression bound: measured 0.599
+  // with the decks' k = 1e25 and no flaw limiter, 0.498 with k = 1e26 and the limiter; the
+  // experiment broke the sphere, which SteelSphereValidation asks for, largest <= 0.25). It is
   // broken into far more fragments, with far more of its mass fully damaged, than at 3.0 km/s (one
   // of the seed's ~440 fragments would hold 2.4 particles here: the count is compared between the
   // speeds, not matched).
-  EXPECT_LT(b.largest, 0.6);                         // measured 0.498 (2026-12)
-  EXPECT_GT(b.core_damaged, 0.5);                    // 0.986
-  EXPECT_GT(b.fragments, 2 * a.fragments);           // 518 against 95
-  EXPECT_GT(b.fully_damaged, 2.0 * a.fully_damaged); // 0.466 against 0.090
+  EXPECT_LT(b.largest, 0.7);                         // measured 0.599 (2026-12)
+  EXPECT_GT(b.core_damaged, 0.5);                    // 0.966
+  EXPECT_GT(b.fragments, 2 * a.fragments);           // 419 against 74
+  EXPECT_GT(b.fully_damaged, 2.0 * a.fully_damaged); // 0.382 against 0.070
+}
+
+namespace {
+
+// The resolution series of the fracture issue: both decks at 14.7, 22 and 29 spacings across
+// the sphere (the decks' spacing and two finer), the plate 19.05 mm wide (its edge's release
+// returns to the crater after 7.3 us, after the sphere has left the plate), to 5 us (the damage
+// stops growing by 3-4 us). Each run's sphere fragments go to
+// steel_sphere_series_<speed>_<10 x across>.csv in the test output directory (fragment mass
+// and particle count), which tools/validate plots as N(>= m) against Grady's estimate of 440
+// fragments at 4.57 km/s. The experiment's outcome at any resolution: at 3.0 km/s the sphere
+// intact (at least 85% of it in one piece), at 4.57 km/s broken (the largest piece at most 25%),
+// both with an energy error of at most 5e-3. Runs in tools/validate under mpirun -n 2.
+void resolution_series_point(double across) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  for (const int speed : {3000, 4570}) {
+    const auto cfg = reduced(sphere_deck(speed), 6.35e-3 / across, 19.05e-3, 5e-6);
+    const auto r = run_sphere(cfg);
+    report(cfg, r);
+    if (rank == 0) {
+      const std::string path = std::string(SHARD_TEST_OUTPUT_DIR) + "/steel_sphere_series_" +
+                               std::to_string(speed) + "_" +
+                               std::to_string(static_cast<int>(across * 10 + 0.5)) + ".csv";
+      std::FILE* f = std::fopen(path.c_str(), "w");
+      ASSERT_NE(f, nullptr) << path;
+      std::fprintf(f,
+                   "# %s, %.1f spacings across the sphere, %lld sphere particles, to 5 us\n"
+                   "mass_kg,particles\n",
+                   cfg.run.title.c_str(), across, static_cast<long long>(r.sphere_particles));
+      for (const auto& fr : r.table)
+        std::fprintf(f, "%.17g,%lld\n", fr.mass, static_cast<long long>(fr.particles));
+      std::fclose(f);
+    }
+    EXPECT_LT(r.momentum_error, 1e-12) << across;
+    EXPECT_LE(r.energy_error, 5e-3) << across;
+    if (speed == 3000)
+      EXPECT_GE(r.largest, 0.85) << across << " across, 3.0 km/s";
+    else
+      EXPECT_LE(r.largest, 0.25) << across << " across, 4.57 km/s";
+  }
+}
+
+} // namespace
+
+TEST(SteelSphereValidation, ResolutionSeriesAt14_7Across) {
+  resolution_series_point(14.7);
+}
+
+TEST(SteelSphereValidation, ResolutionSeriesAt22Across) {
+  resolution_series_point(22.0);
+}
+
+TEST(SteelSphereValidation, ResolutionSeriesAt29Across) {
+  resolution_series_point(29.0);
 }

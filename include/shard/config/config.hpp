@@ -197,7 +197,8 @@ struct GradyKippParameters {
   double weibull_m = 0.0;    // Weibull modulus, > 0
   double flaw_density = 0.0; // 1/m^3, mean flaws per unit volume (SPHSF), > 0
   int max_flaws = 10;        // the weakest kept per particle, >= 1
-  bool flaw_limiter = true;  // D <= n_active / n_flaws (Benz & Asphaug 1994)
+  bool flaw_limiter = true;  // D <= n_active / n_kept (Benz & Asphaug 1994); the deck's
+                             // default: only with Benz-Asphaug seeding
 };
 
 // Cagnoux-Glenn damage as Shard interprets it (theory manual, section 13): onset at a scattered
