@@ -116,7 +116,8 @@ def main():
           f"particles of this resolution")
     print("mass distribution of the pieces of two or more particles, N(>= m):")
     if pieces.any():
-        qs = np.logspace(np.log10(fm[pieces].min()), np.log10(fm[pieces].max()), 7)
+        lo, hi = fm[pieces].min(), fm[pieces].max()
+        qs = np.logspace(np.log10(lo), np.log10(hi), 7) if hi > lo * (1 + 1e-9) else [hi]
         for q in qs:
             print(f"  m >= {q:.3e} kg ({q / M:.2e} of the sphere): "
                   f"{np.count_nonzero(fm[pieces] >= q * (1 - 1e-12))}")
