@@ -29,7 +29,7 @@ def main():
         if not match:
             sys.exit(f"{path}: not a steel_sphere_series_<speed>_<across>.csv file")
         speed, across = int(match.group(1)), int(match.group(2)) / 10.0
-        data = np.genfromtxt(path, delimiter=",", names=True, comments="#")
+        data = np.genfromtxt(path, delimiter=",", names=True, skip_header=1)  # after the title line
         runs.setdefault(speed, []).append((across, np.atleast_1d(data["mass_kg"]),
                                            np.atleast_1d(data["particles"])))
     fig, axes = plt.subplots(1, len(runs), figsize=(5.2 * len(runs), 4.2), squeeze=False)
