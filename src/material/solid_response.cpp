@@ -12,6 +12,10 @@ namespace shard::material {
 SolidResponse::SolidResponse(const std::vector<config::Material>& materials) {
   for (const auto& m : materials) {
     models_.push_back(make_strength_model(m.strength));
+    isentropes_.push_back(
+        models_.back() != nullptr && models_.back()->has_temperature()
+            ? std::make_unique<ReferenceIsentrope>(*make_equation_of_state(m.eos), m.eos.rho0)
+            : nullptr);
     scaled_shear_modulus_.push_back(m.damage.scale_shear_modulus);
     epsilon_.push_back(m.artificial_stress.epsilon);
     exponent_.push_back(m.artificial_stress.exponent);
@@ -35,10 +39,13 @@ void SolidResponse::longitudinal_sound_speed(core::ParticleStore& s) const {
 
 void SolidResponse::plastic_return(core::ParticleStore& s, bool commit, double dt) const {
   for (std::size_t i = 0; i < s.n_real(); ++i) {
-    const auto* model = models_[static_cast<std::size_t>(s.material[i])].get();
+    const auto mat = static_cast<std::size_t>(s.material[i]);
+    const auto* model = models_[mat].get();
     if (model == nullptr)
       continue;
-    const double T = model->temperature(s.u[i]);
+    const auto* isentrope = isentropes_[mat].get();
+    const double T =
+        model->temperature(isentrope != nullptr ? s.u[i] - isentrope->energy(s.rho[i]) : s.u[i]);
     s.temperature[i] = T;
     StrengthState state{s.plastic_strain[i], s.strain_rate[i], T, s.damage[i]};
     auto S = SymmetricTensor::load(&s.stress_deviator[i * 6]);

@@ -7,6 +7,7 @@
 
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
+#include "shard/material/eos/reference_isentrope.hpp"
 #include "shard/material/strength/strength_model.hpp"
 
 namespace shard::material {
@@ -22,10 +23,10 @@ public:
   // Real particles [0, n): the sound speed becomes the longitudinal one,
   // c_L^2 = c_EOS^2 + 4 G / (3 rho), for materials with strength.
   void longitudinal_sound_speed(core::ParticleStore& s) const;
-  // Real particles: temperature from u, yield stress from (plastic strain, strain rate,
-  // temperature, damage), radial return of the deviatoric stress. With `commit`, the plastic
-  // strain grows by the return's increment and the plastic strain rate is that increment over
-  // dt; without, the state is a prediction and only the stress is returned.
+  // Real particles: temperature from u above the material's reference isentrope, yield stress from
+  // (plastic strain, strain rate, temperature, damage), radial return of the deviatoric stress.
+  // With `commit`, the plastic strain grows by the return's increment and the plastic strain rate
+  // is that increment over dt; without, the state is a prediction and only the stress is returned.
   void plastic_return(core::ParticleStore& s, bool commit, double dt) const;
   // Real particles: the artificial stress R_i = sum_k r_k n_k n_k^T over the principal
   // stresses sigma_k (directions n_k) of sigma = S - p I, with r_k = -eps sigma_k / rho^2 for
@@ -40,6 +41,8 @@ private:
   double shear_modulus(const core::ParticleStore& s, std::size_t i) const;
 
   std::vector<std::unique_ptr<StrengthModel>> models_;
+  // The reference isentrope of the materials whose strength depends on the temperature.
+  std::vector<std::unique_ptr<ReferenceIsentrope>> isentropes_;
   std::vector<char> scaled_shear_modulus_;
   std::vector<double> epsilon_, exponent_;
   bool artificial_stress_ = false;

@@ -18,8 +18,8 @@ double JohnsonCookStrength::flow_stress(const StrengthState& state) const {
   return hardening * rate * thermal;
 }
 
-double JohnsonCookStrength::temperature(double u) const {
-  return p_.room_temperature + u / p_.specific_heat;
+double JohnsonCookStrength::temperature(double u_thermal) const {
+  return p_.room_temperature + u_thermal / p_.specific_heat;
 }
 
 } // namespace shard::material

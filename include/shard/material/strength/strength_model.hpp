@@ -29,9 +29,11 @@ public:
   double shear_modulus() const { return shear_modulus_; }
   // The undamaged flow stress, Pa: +inf for an elastic material, 0 once molten.
   virtual double flow_stress(const StrengthState& state) const = 0;
-  // The temperature from the specific internal energy u (J/kg); models without a thermal part
-  // return 0.
-  virtual double temperature(double u) const;
+  // Whether the flow stress depends on the temperature.
+  virtual bool has_temperature() const { return false; }
+  // The temperature from u_thermal (J/kg), the specific internal energy above the reference
+  // isentrope (eos/reference_isentrope.hpp); models without a thermal part return 0.
+  virtual double temperature(double u_thermal) const;
   // The damage hook: the yield stress falls linearly to zero as the damage D goes to 1,
   // Y = (1 - D) flow_stress (seed 000, SPHINX coupling). Models whose surface has its own
   // damage dependence override it.
