@@ -478,14 +478,10 @@ void read_afc_eos(const TableReader& eos, EosParameters& p) {
   a.K2 = eos.required_number("K2");
   a.K3 = eos.required_number("K3");
   a.t_max = eos.required_number("t_max", greater_than(0.0));
-  a.k_lock = eos.number_or("k_lock", 0.0, greater_than(0.0));
-  if (!eos.has("k_lock")) {
-    a.k_lock = 0.0;
-    const double slope = a.K1 + 2.0 * a.K2 * a.mu_lock + 3.0 * a.K3 * a.mu_lock * a.mu_lock;
-    if (!(slope > 0.0)) {
-      eos.fail_missing("k_lock");
-    }
-  }
+  // The locked (fully compacted) material is the solid without its pores: it cannot be softer
+  // than the porous elastic concrete, Ke = p_crush / mu_crush.
+  const double k_elastic = a.p_crush / a.mu_crush;
+  a.k_lock = eos.required_number("k_lock", at_least(k_elastic));
 }
 
 EosParameters read_eos(const TableReader& eos, double density) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "shard/material/damage/damage_model.hpp"
 #include "shard/material/strength/afc_strength.hpp"
 
 namespace shard::material {
@@ -17,6 +18,7 @@ SolidResponse::SolidResponse(const std::vector<config::Material>& materials) {
             ? std::make_unique<ReferenceIsentrope>(*make_equation_of_state(m.eos), m.eos.rho0)
             : nullptr);
     scaled_shear_modulus_.push_back(m.damage.scale_shear_modulus);
+    damage_type_.push_back(m.damage.type);
     epsilon_.push_back(m.artificial_stress.epsilon);
     exponent_.push_back(m.artificial_stress.exponent);
     artificial_stress_ = artificial_stress_ || m.artificial_stress.epsilon > 0.0;
@@ -26,7 +28,12 @@ SolidResponse::SolidResponse(const std::vector<config::Material>& materials) {
 double SolidResponse::shear_modulus(const core::ParticleStore& s, std::size_t i) const {
   const auto mat = static_cast<std::size_t>(s.material[i]);
   const double G = models_[mat]->shear_modulus();
-  return scaled_shear_modulus_[mat] ? G * (1.0 - std::clamp(s.damage[i], 0.0, 1.0)) : G;
+  return scaled_shear_modulus_[mat] ? G * (1.0 - std::clamp(coupled_damage(s, i), 0.0, 1.0)) : G;
+}
+
+double SolidResponse::coupled_damage(const core::ParticleStore& s, std::size_t i) const {
+  return material::coupled_damage(damage_type_[static_cast<std::size_t>(s.material[i])],
+                                  s.damage[i]);
 }
 
 void SolidResponse::longitudinal_sound_speed(core::ParticleStore& s) const {
@@ -47,7 +54,7 @@ void SolidResponse::plastic_return(core::ParticleStore& s, bool commit, double d
     const double T =
         model->temperature(isentrope != nullptr ? s.u[i] - isentrope->energy(s.rho[i]) : s.u[i]);
     s.temperature[i] = T;
-    StrengthState state{s.plastic_strain[i], s.strain_rate[i], T, s.damage[i]};
+    StrengthState state{s.plastic_strain[i], s.strain_rate[i], T, coupled_damage(s, i)};
     auto S = SymmetricTensor::load(&s.stress_deviator[i * 6]);
     if (model->invariant_dependent()) {
       state.pressure = s.p[i];
@@ -100,8 +107,9 @@ void SolidResponse::stress_rate(core::ParticleStore& s,
     SymmetricTensor rate;
     if (model != nullptr) {
       s.strain_rate[i] = equivalent_strain_rate(strain_rate(L));
-      // A fully damaged particle carries no deviatoric stress.
-      if (s.damage[i] < 1.0)
+      // A fully damaged particle carries no deviatoric stress, unless its surface has a
+      // residual strength.
+      if (s.damage[i] < 1.0 || model->has_residual_strength())
         rate = jaumann_stress_rate(SymmetricTensor::load(&s.stress_deviator[i * 6]), L,
                                    shear_modulus(s, i));
     }

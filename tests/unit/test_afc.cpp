@@ -45,7 +45,7 @@ double cubic(double mu) {
   return K1 * mu + K2 * mu * mu + K3 * mu * mu * mu;
 }
 const double Ke = Pc / mc;
-const double Klock = K1 + 2.0 * K2 * ml + 3.0 * K3 * ml * ml;
+constexpr double Klock = 37.0e9; // assumed in the library file (Table 1 has none)
 const double PL = cubic(ml);
 
 // Eq. 5 on the compression meridian, D = 0, quasi-static.
@@ -57,8 +57,11 @@ double surface_compression(double P) {
 } // namespace
 
 TEST(AfcPressure, TheTableGapsAsShardReadsThem) {
-  // The numbers behind the theory manual's notes on Table 1.
-  EXPECT_NEAR(Klock, 8.0465e9, 1e6);
+  // The numbers behind the theory manual's notes on Table 1: the cubic's slope at mu_lock would
+  // make the locked solid softer than the porous elastic concrete, so the deck must give k_lock.
+  EXPECT_NEAR(K1 + 2.0 * K2 * ml + 3.0 * K3 * ml * ml, 8.0465e9, 1e6);
+  EXPECT_NEAR(Ke, 8.862e9, 1e6);
+  EXPECT_EQ(ashcrete().eos.afc.k_lock, Klock);
   EXPECT_NEAR(PL, 662.8e6, 0.1e6);
   EXPECT_NEAR(cubic(mc), 41.85e6, 0.01e6);
 }
@@ -98,8 +101,9 @@ TEST(AfcPressure, UnloadAndReloadInTheCrushingZone) {
   const double mu_max = 0.07;
   const double Ku = Ke + (Klock - Ke) * (mu_max - mc) / (ml - mc);
   EXPECT_NEAR(eos.unloading_modulus(mu_max), Ku, 1.0);
-  for (const double mu : {0.069, 0.06, 0.05, 0.07}) {
-    const double expected = cubic(mu_max) - Ku * (mu_max - mu);
+  for (const double mu : {0.069, 0.065, 0.06, 0.05, 0.07}) {
+    // (at 0.05 the line has reached the tension limit)
+    const double expected = std::max(cubic(mu_max) - Ku * (mu_max - mu), -Tmax);
     EXPECT_NEAR(eos.pressure(mu, mu_max), expected, 1.0) << mu;
   }
   // The permanent compaction after unloading to zero pressure.
@@ -237,4 +241,53 @@ TEST(AfcDamage, Equation9AlongPrescribedPaths) {
   for (int k = 0; k < 100; ++k)
     afc.commit_history({D, mu_max}, st, m.density, 1.0);
   EXPECT_EQ(D, 1.0);
+}
+
+// Crushed concrete keeps the friction of eq. 5 at D = 1 (C1 - C1 exp(An I1) - C4 I1 under
+// pressure): a fully damaged AFC particle still follows Hooke's law and returns onto that
+// residual surface, while a fully damaged elastic-plastic one carries no deviator.
+TEST(AfcStrength, FullyDamagedConcreteShearsOnItsResidualSurface) {
+  config::Material steel;
+  steel.strength.type = config::StrengthType::elastic_plastic;
+  steel.strength.shear_modulus = 80e9;
+  steel.strength.yield_stress = 1e9;
+  const material::SolidResponse solid({ashcrete(), steel});
+  core::ParticleStore s(3);
+  s.enable_solid();
+  s.resize_real(2);
+  std::vector<double> L(18, 0.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.material[i] = static_cast<double>(i);
+    s.rho[i] = 2000.0;
+    s.u[i] = 0.0;
+    s.p[i] = 50e6;
+    s.damage[i] = 1.0;
+    s.plastic_strain[i] = 0.0;
+    for (std::size_t k = 0; k < 6; ++k)
+      s.stress_deviator[i * 6 + k] = 0.0;
+    L[i * 9 + 1] = 1e3; // simple shear dv_x/dy = 1e3 1/s
+  }
+  solid.stress_rate(s, L);
+  const double G = ashcrete().strength.shear_modulus;
+  // Hooke: dS_xy/dt = 2 G (1e3 / 2) from a zero deviator; nothing for the failed steel.
+  EXPECT_NEAR(s.dS_dt[3], G * 1e3, 1e-6 * G * 1e3);
+  EXPECT_EQ(s.dS_dt[6 + 3], 0.0);
+  // A shear far beyond the surface returns onto eq. 5 at D = 1, P = 50 MPa, quasi-static, with
+  // the Lode factor of pure shear (theta = pi / 6).
+  s.stress_deviator[3] = 1e9;
+  s.strain_rate[0] = 0.0;
+  solid.plastic_return(s, false, 0.0);
+  const material::AfcStrength afc(G, ashcrete().strength.afc);
+  material::StrengthState st;
+  st.pressure = 50e6;
+  st.damage = 1.0;
+  st.cos_3theta = 0.0; // pure shear
+  const double residual = afc.yield_stress(st);
+  EXPECT_NEAR(
+      residual,
+      (C1 - C1 * std::exp(-An * 50e6) + C4 * 50e6) *
+          material::willam_warnke(std::numbers::pi / 6.0, ashcrete().strength.afc.extension_ratio),
+      1e-3 * residual);
+  EXPECT_GT(residual, 10e6);
+  EXPECT_NEAR(SymmetricTensor::load(&s.stress_deviator[0]).von_mises(), residual, 1e-9 * residual);
 }

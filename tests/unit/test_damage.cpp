@@ -273,6 +273,54 @@ TEST(JohnsonCookFailure, DamageIsTheSumOfPlasticStrainOverFailureStrain) {
   EXPECT_DOUBLE_EQ(s.damage[0], 1.0);
 }
 
+// Johnson-Cook failure is a failure indicator: a particle halfway to failure carries its full
+// tension and flows at its full yield stress; at D = 1 it fails as any other. A crack model at
+// the same D has half of both.
+TEST(DamageCoupling, JohnsonCookFailureLeavesTheParticleIntactUntilItFails) {
+  const auto material_with = [](config::DamageType type) {
+    config::Material m;
+    m.strength.type = config::StrengthType::elastic_plastic;
+    m.strength.shear_modulus = G;
+    m.strength.yield_stress = 1e9;
+    if (type == config::DamageType::johnson_cook) {
+      m.damage.type = type;
+      m.damage.johnson_cook = {0.05, 3.44, -2.12, 0.0, 0.0, 1.0};
+    } else {
+      m.damage = grady_kipp(3, false);
+    }
+    return m;
+  };
+  for (const auto type : {config::DamageType::johnson_cook, config::DamageType::grady_kipp}) {
+    config::Config cfg;
+    cfg.materials.push_back(material_with(type));
+    const material::DamageResponse response(cfg, 2.0);
+    const material::SolidResponse solid(cfg.materials);
+    const bool jc = type == config::DamageType::johnson_cook;
+    auto s = one_particle(1e9, 3, false);
+    s.damage[0] = 0.5;
+    response.reduce_tension(s);
+    EXPECT_DOUBLE_EQ(s.p[0], jc ? -1e9 : -0.5e9);
+    // A deviator at twice the yield stress (von Mises 2 GPa) returns to Y = 1 GPa intact, to
+    // 0.5 GPa at half coupled damage.
+    s.stress_deviator[0] = 4e9 / 3.0;
+    s.stress_deviator[1] = s.stress_deviator[2] = -2e9 / 3.0;
+    s.plastic_strain[0] = 0.0;
+    s.strain_rate[0] = 0.0;
+    s.u[0] = 0.0;
+    solid.plastic_return(s, false, 0.0);
+    const double von_mises = material::SymmetricTensor::load(&s.stress_deviator[0]).von_mises();
+    EXPECT_NEAR(von_mises, jc ? 1e9 : 0.5e9, 1e-3);
+    // Failed: no tension.
+    s.damage[0] = 1.0;
+    s.p[0] = -1e9;
+    response.reduce_tension(s);
+    EXPECT_DOUBLE_EQ(s.p[0], 0.0);
+  }
+  EXPECT_EQ(material::coupled_damage(config::DamageType::johnson_cook, 0.999), 0.0);
+  EXPECT_EQ(material::coupled_damage(config::DamageType::johnson_cook, 1.0), 1.0);
+  EXPECT_EQ(material::coupled_damage(config::DamageType::cagnoux_glenn, 0.3), 0.3);
+}
+
 TEST(DamageCoupling, TensionScalesAndFullDamageRelievesTheDeviator) {
   config::Config cfg;
   config::Material m;

@@ -132,7 +132,7 @@ struct AfcEosParameters {
   double K1 = 0.0;       // Pa, P = K1 mu + K2 mu^2 + K3 mu^3 in the crushing zone
   double K2 = 0.0;       // Pa
   double K3 = 0.0;       // Pa
-  double k_lock = 0.0;   // Pa, > 0 (default: the cubic's slope at mu_lock)
+  double k_lock = 0.0;   // Pa, >= p_crush / mu_crush (required)
   double t_max = 0.0;    // Pa, the largest tensile pressure, > 0
 };
 

@@ -39,11 +39,14 @@ public:
 private:
   // G of particle i: the material's, or G (1 - D) where the damage scales it.
   double shear_modulus(const core::ParticleStore& s, std::size_t i) const;
+  // The damage particle i's strength is coupled to (damage_model.hpp, coupled_damage).
+  double coupled_damage(const core::ParticleStore& s, std::size_t i) const;
 
   std::vector<std::unique_ptr<StrengthModel>> models_;
   // The reference isentrope of the materials whose strength depends on the temperature.
   std::vector<std::unique_ptr<ReferenceIsentrope>> isentropes_;
   std::vector<char> scaled_shear_modulus_;
+  std::vector<config::DamageType> damage_type_;
   std::vector<double> epsilon_, exponent_;
   bool artificial_stress_ = false;
 };

@@ -73,4 +73,10 @@ std::unique_ptr<DamageModel> make_damage_model(const config::Material& material)
   return nullptr;
 }
 
+double coupled_damage(config::DamageType type, double D) {
+  if (type == config::DamageType::johnson_cook)
+    return D >= 1.0 ? 1.0 : 0.0;
+  return D;
+}
+
 } // namespace shard::material

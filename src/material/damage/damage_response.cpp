@@ -9,6 +9,7 @@ DamageResponse::DamageResponse(const config::Config& cfg, double kernel_support)
     : kernel_support_(kernel_support), damage_factor_(cfg.time.damage_factor) {
   for (const auto& m : cfg.materials) {
     models_.push_back(make_damage_model(m));
+    type_.push_back(m.damage.type);
     shear_modulus_.push_back(m.strength.shear_modulus);
     sum_exclusion_.push_back(m.damage.separation == config::Separation::sum_exclusion);
     smoothing_length_.push_back(m.damage.separation == config::Separation::smoothing_length);
@@ -17,15 +18,19 @@ DamageResponse::DamageResponse(const config::Config& cfg, double kernel_support)
   }
 }
 
+double DamageResponse::coupled(const core::ParticleStore& s, std::size_t i) const {
+  return coupled_damage(type_[static_cast<std::size_t>(s.material[i])], s.damage[i]);
+}
+
 void DamageResponse::reduce_tension(core::ParticleStore& s) const {
   for (std::size_t i = 0; i < s.n_real(); ++i)
     if (s.p[i] < 0.0 && models_[static_cast<std::size_t>(s.material[i])] != nullptr)
-      s.p[i] *= 1.0 - s.damage[i];
+      s.p[i] *= 1.0 - coupled(s, i);
 }
 
 double DamageResponse::smoothing_length_factor(const core::ParticleStore& s, std::size_t i) const {
   return smoothing_length_[static_cast<std::size_t>(s.material[i])] != 0
-             ? 1.0 - 0.2 * std::clamp(s.damage[i], 0.0, 1.0)
+             ? 1.0 - 0.2 * std::clamp(coupled(s, i), 0.0, 1.0)
              : 1.0;
 }
 

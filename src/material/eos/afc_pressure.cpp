@@ -5,14 +5,8 @@
 
 namespace shard::material {
 
-double afc_cubic_slope_at_lock(const config::AfcEosParameters& p) {
-  const double mu = p.mu_lock;
-  return p.K1 + 2.0 * p.K2 * mu + 3.0 * p.K3 * mu * mu;
-}
-
 AfcPressure::AfcPressure(double rho0, const config::AfcEosParameters& p)
-    : rho0_(rho0), p_(p), k_elastic_(p.p_crush / p.mu_crush),
-      k_lock_(p.k_lock > 0.0 ? p.k_lock : afc_cubic_slope_at_lock(p)),
+    : rho0_(rho0), p_(p), k_elastic_(p.p_crush / p.mu_crush), k_lock_(p.k_lock),
       p_lock_(std::max(p.p_crush, cubic(p.mu_lock))) {}
 
 double AfcPressure::cubic(double mu) const {

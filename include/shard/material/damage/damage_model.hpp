@@ -56,4 +56,12 @@ double grow_damage(double& D, double rate, double cap, int d, const DamageStep& 
 // nullptr for no damage.
 std::unique_ptr<DamageModel> make_damage_model(const config::Material& material);
 
+// The damage the coupling of section 13.5 acts with (the yield stress (1 - D) Y, the tension
+// (1 - D) p, G (1 - D), the smoothing length (1 - 0.2 D)). The crack models (Grady-Kipp,
+// Cagnoux-Glenn) relieve a particle as their cracks grow: D itself. Johnson-Cook failure is a
+// failure indicator, D = sum Delta eps_p / eps_f, whose constants were fitted to the strain
+// at fracture of specimens that carried their full load until then (Johnson & Cook 1985; as
+// Abaqus's Johnson-Cook damage initiation): 0 until D reaches 1, then 1.
+double coupled_damage(config::DamageType type, double D);
+
 } // namespace shard::material

@@ -4,6 +4,7 @@
 //   - the yield stress falls linearly to zero with D (StrengthModel::yield_stress);
 //   - the shear modulus is constant, or G (1 - D) (`shear_modulus = "scaled"`);
 //   - damaged material carries no tension: p < 0 becomes (1 - D) p;
+//   - Johnson-Cook failure couples only at D = 1 (damage_model.hpp, coupled_damage);
 //   - the deviatoric stress of a fully damaged particle is zero;
 // and the separation of fully damaged particles: sum exclusion (a pair with a fully damaged
 // member is left out of the sums when p_i + p_j < 0, so that it resists compression but not
@@ -26,7 +27,8 @@ public:
   const std::vector<char>& sum_exclusion() const { return sum_exclusion_; }
   bool uses_sum_exclusion() const { return uses_sum_exclusion_; }
 
-  // Real particles, after the equation of state: p < 0 -> (1 - D) p.
+  // Real particles, after the equation of state: p < 0 -> (1 - D) p, D the coupled damage
+  // (damage_model.hpp, coupled_damage).
   void reduce_tension(core::ParticleStore& s) const;
   // The factor on particle i's smoothing length (1 without smoothing-length separation).
   double smoothing_length_factor(const core::ParticleStore& s, std::size_t i) const;
@@ -37,7 +39,10 @@ public:
                  double dt) const;
 
 private:
+  double coupled(const core::ParticleStore& s, std::size_t i) const;
+
   std::vector<std::unique_ptr<DamageModel>> models_;
+  std::vector<config::DamageType> type_;
   std::vector<double> shear_modulus_;
   std::vector<char> sum_exclusion_, smoothing_length_;
   double kernel_support_;

@@ -11,7 +11,8 @@
 // from mu_crush to mu_lock, k_lock beyond. Tension is limited to P >= -t_max.
 // Shard's readings where the seed's Table 1 is not self-consistent (theory manual, section 14):
 // the cubic gives 41.9 MPa at mu_crush, below p_crush = 60.6 MPa, hence the max(p_crush, .);
-// no k_lock is given, so the default is the cubic's slope at mu_lock (8.05 GPa for Ashcrete).
+// it gives no k_lock, which the deck must therefore give (at least Ke: the compacted solid is not
+// softer than the porous concrete).
 #include "shard/material/eos/equation_of_state.hpp"
 
 namespace shard::material {
@@ -38,8 +39,5 @@ private:
   config::AfcEosParameters p_;
   double k_elastic_, k_lock_, p_lock_;
 };
-
-// The default locking modulus: dP/dmu of the cubic at mu_lock.
-double afc_cubic_slope_at_lock(const config::AfcEosParameters& p);
 
 } // namespace shard::material

@@ -32,6 +32,8 @@ public:
   // The surface of eqs. 5-6 including its damage dependence.
   double flow_stress(const StrengthState& state) const override;
   double yield_stress(const StrengthState& state) const override { return flow_stress(state); }
+  // In compression eq. 5 leaves C1 - C1 exp(An I1) - C4 I1 at D = 1.
+  bool has_residual_strength() const override { return true; }
   bool invariant_dependent() const override { return true; }
   void commit_history(StrengthHistory history, const StrengthState& state, double rho,
                       double dep) const override;

@@ -38,6 +38,10 @@ public:
   // Y = (1 - D) flow_stress (seed 000, SPHINX coupling). Models whose surface has its own
   // damage dependence override it.
   virtual double yield_stress(const StrengthState& state) const;
+  // Whether the surface keeps a strength at D = 1 (the friction of a crushed material): then a
+  // fully damaged particle's deviator still follows Hooke's law and returns onto that surface;
+  // otherwise it is zero.
+  virtual bool has_residual_strength() const { return false; }
   // Whether the surface depends on the pressure and the Lode angle (then the caller fills
   // StrengthState::pressure and cos_3theta).
   virtual bool invariant_dependent() const { return false; }
