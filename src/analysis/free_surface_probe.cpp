@@ -203,7 +203,12 @@ ProbeReport report_probe(const config::Probe& probe, const config::Material& mat
     t.push_back(sample.time);
     v.push_back(sample.velocity);
   }
-  r.pullback = analyse_pullback(t, v, r.threshold);
+  r.analysed = probe.pullback;
+  r.last_time = record.empty() ? std::numeric_limits<double>::quiet_NaN() : record.back().time;
+  r.last_velocity =
+      record.empty() ? std::numeric_limits<double>::quiet_NaN() : record.back().velocity;
+  if (r.analysed)
+    r.pullback = analyse_pullback(t, v, r.threshold);
   r.density = material.density;
   const auto c0 = bulk_sound_speed(material);
   r.eos_sound_speed = c0.has_value();

@@ -698,7 +698,12 @@ RunSummary Simulation::run() {
                   f.pieces_mass / f.mass, static_cast<long long>(f.dust), f.dust_mass / f.mass);
     for (const auto& p : sum.probes) {
       const auto& pb = p.pullback;
-      if (!pb.has_peak)
+      if (!p.analysed)
+        std::printf("  probe %s: %.4g m/s at %.4e s, the last of %lld samples (no pull-back "
+                    "analysis)\n",
+                    p.name.c_str(), p.last_velocity, p.last_time,
+                    static_cast<long long>(p.samples));
+      else if (!pb.has_peak)
         std::printf("  probe %s: no positive velocity in %lld samples\n", p.name.c_str(),
                     static_cast<long long>(p.samples));
       else if (!pb.has_pullback)

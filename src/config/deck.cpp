@@ -1095,7 +1095,7 @@ std::vector<Probe> read_probes(const std::vector<TableReader>& tables,
   std::vector<Probe> probes;
   std::vector<int> name_line;
   for (const auto& t : tables) {
-    t.allow_only({"name", "point", "direction", "radius", "body", "every"});
+    t.allow_only({"name", "point", "direction", "radius", "body", "every", "pullback"});
     Probe p;
     p.where = t.where();
     p.name = t.required_string("name");
@@ -1130,6 +1130,7 @@ std::vector<Probe> read_probes(const std::vector<TableReader>& tables,
       p.body = static_cast<int>(*body);
     }
     p.every = t.number_or("every", p.every, greater_than(0.0));
+    p.pullback = t.boolean("pullback").value_or(p.pullback);
     name_line.push_back(position_of(name_node.source().begin).line);
     probes.push_back(std::move(p));
   }

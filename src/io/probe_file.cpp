@@ -182,7 +182,10 @@ void write_probe_summary(MPI_Comm comm, const std::string& path, const analysis:
     const std::string tmp = path + ".tmp";
     const auto& p = r.pullback;
     const double nan = std::nan("");
-    const char* status = !p.has_peak ? "no-peak" : !p.has_pullback ? "no-pullback" : "pullback";
+    const char* status = !r.analysed       ? "not-analysed"
+                         : !p.has_peak     ? "no-peak"
+                         : !p.has_pullback ? "no-pullback"
+                                           : "pullback";
     std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (f == nullptr) {
       error = "cannot open " + tmp + ": " + std::strerror(errno);

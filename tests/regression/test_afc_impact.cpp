@@ -111,3 +111,22 @@ TEST(AfcImpact, ThreeDAgreesWithRZ) {
   EXPECT_NEAR(b.fsp_velocity / a.fsp_velocity, 1.0, 0.03); // measured +1.16% (2026-12)
   EXPECT_GE(b.lowest_pressure, -d3.materials[1].eos.afc.t_max * (1.0 + 1e-12));
 }
+
+TEST(AfcImpactValidation, StackedPanelsAtDeckResolution) {
+  // Seed 002's two panels back to back at 1074 m/s (inputs/benchmarks/
+  // fsp_ashcrete_stacked_rz.toml, FSP 0.25 mm, panels 0.5 mm, 50 us; tools/validate only:
+  // about 4 min on 2 ranks). The exit velocity within 5% of the experiments' 637 +- 9.6 m/s
+  // (Abaqus FEA 539 and SPH 540 m/s, 15% low); the panels' invariants as for the single one.
+  const auto cfg = config::load_deck(std::string(SHARD_SOURCE_DIR) +
+                                     "/inputs/benchmarks/fsp_ashcrete_stacked_rz.toml");
+  const auto r = run_impact(cfg, 1);
+  const double t_max = cfg.materials[1].eos.afc.t_max;
+  std::printf("[measured] FSP through two stacked Ashcrete panels (r-z, deck resolution, 50 us): "
+              "exit velocity %.1f m/s (experiment 637 +- 9.6, seed 002's FEA 539, SPH 540); "
+              "lowest concrete pressure %.4g Pa; largest compaction mu_max = %.4f; %g fully "
+              "damaged concrete particles\n",
+              r.fsp_velocity, r.lowest_pressure, r.largest_compaction, r.fully_damaged);
+  EXPECT_NEAR(r.fsp_velocity / 637.0, 1.0, 0.05);
+  EXPECT_GE(r.lowest_pressure, -t_max * (1.0 + 1e-12));
+  EXPECT_GT(r.fully_damaged, 0.0);
+}

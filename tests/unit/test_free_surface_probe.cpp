@@ -70,6 +70,30 @@ TEST(FreeSurfaceProbe, RecordWithoutPullbackOrPeak) {
   EXPECT_FALSE(analysis::analyse_pullback({}, {}).has_peak);
 }
 
+// A probe with `pullback = false` keeps its record and reports its last sample, not a pull-back
+// (a projectile's centre-of-mass velocity falls too, but is no spall signal).
+TEST(FreeSurfaceProbe, RecordOnlyProbeIsNotAnalysed) {
+  config::Probe probe;
+  probe.name = "fsp";
+  probe.pullback = false;
+  config::Material m;
+  m.density = 7830.0;
+  m.eos.type = config::EosType::us_up;
+  m.eos.us_up.c0 = 4578.0;
+  std::vector<analysis::ProbeSample> record;
+  for (const double v : {1074.0, 900.0, 700.0, 600.0})
+    record.push_back({static_cast<std::int64_t>(record.size()),
+                      1e-6 * static_cast<double>(record.size()), v, 0.0, 4578.0});
+  const auto r = analysis::report_probe(probe, m, record, 4578.0);
+  EXPECT_FALSE(r.analysed);
+  EXPECT_FALSE(r.pullback.has_peak);
+  EXPECT_EQ(r.spall_strength, 0.0);
+  EXPECT_EQ(r.last_velocity, 600.0);
+  EXPECT_EQ(r.last_time, 3e-6);
+  probe.pullback = true; // the same record read as a free surface: a peak and a pull-back
+  EXPECT_TRUE(analysis::report_probe(probe, m, record, 4578.0).pullback.has_pullback);
+}
+
 TEST(FreeSurfaceProbe, SoundSpeedOfTheEquationOfState) {
   config::Material m;
   m.eos.type = config::EosType::us_up;
@@ -160,4 +184,13 @@ TEST(FreeSurfaceProbe, PointAwayFromTheBodiesIsADeckError) {
     EXPECT_EQ(e.where().line, 22);
     EXPECT_NE(std::string(e.what()).find("[[probe]] 'far'"), std::string::npos) << e.what();
   }
+}
+
+TEST(FreeSurfaceProbe, DeckReadsPullback) {
+  EXPECT_TRUE(
+      plates("name = \"a\"\npoint = [0.0, 1.0e-3]\ndirection = [0.0, 1.0]\n").probes[0].pullback);
+  EXPECT_FALSE(
+      plates("name = \"a\"\npoint = [0.0, 1.0e-3]\ndirection = [0.0, 1.0]\npullback = false\n")
+          .probes[0]
+          .pullback);
 }

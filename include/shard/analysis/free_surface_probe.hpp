@@ -88,6 +88,8 @@ std::optional<double> bulk_sound_speed(const config::Material& material);
 struct ProbeReport {
   std::string name;
   std::int64_t samples = 0;
+  bool analysed = true; // the probe's `pullback`: false leaves pullback and spall_strength unset
+  double last_time = 0.0, last_velocity = 0.0;   // s, m/s: the last sample (NaN without samples)
   double threshold = default_pullback_threshold; // the hysteresis fraction of the analysis
   Pullback pullback;
   double density = 0.0;        // kg/m^3, rho0: the material's reference density

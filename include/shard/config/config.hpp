@@ -349,6 +349,7 @@ struct Probe {
   std::optional<double> radius; // m, > 0: the particles within it at t = 0; absent: the nearest
   std::optional<int> body;      // index into [[body]]: only that body's particles; absent: any
   double every = 0.0;           // s between samples, 0: every step
+  bool pullback = true;         // analyse the record as a free surface's (false: a record only)
   SourcePosition where;
 };
 
