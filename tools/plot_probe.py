@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
-"""Free-surface velocity histories of [[probe]] records, as a VISAR record is read.
+"""Velocity histories of [[probe]] records: free surfaces as a VISAR record is read, or a
+projectile's centre of mass (a probe with `pullback = false`).
 
-    plot_probe.py OUT.png PROBE.csv [PROBE.csv ...]
+    plot_probe.py OUT.png PROBE.csv [PROBE.csv ...] [--ylabel TEXT] [--line VALUE:LABEL ...]
 
 Each PROBE.csv is a run's <basename>_probe_<name>.csv (docs/output-format.md); when the
-<basename>_probe_<name>_summary.txt written at the end of the run lies beside it, its first
-maximum and pull-back minimum are marked and its acoustic spall strength is given in the legend.
+<basename>_probe_<name>_summary.txt written at the end of the run lies beside it and holds a
+pull-back, its first maximum and pull-back minimum are marked and its acoustic spall strength
+is given in the legend. --line draws a dotted horizontal reference (an experiment's value).
 """
+import argparse
 import os
-import sys
 
 import matplotlib
 import numpy as np
@@ -27,10 +29,20 @@ def summary_of(csv_path):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out, files = sys.argv[1], sys.argv[2:]
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out")
+    parser.add_argument("files", nargs="+")
+    parser.add_argument("--ylabel", default="free-surface velocity (m/s)")
+    parser.add_argument("--line", action="append", default=[], metavar="VALUE:LABEL")
+    args = parser.parse_args()
+    out, files = args.out, args.files
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for spec in args.line:
+        value, _, text = spec.partition(":")
+        ax.axhline(float(value), linestyle=":", color="0.4", linewidth=1.0)
+        ax.annotate(text, (0.0, float(value)), xycoords=("axes fraction", "data"),
+                    xytext=(4, 3), textcoords="offset points", fontsize=8, color="0.3")
     for path in files:
         record = np.genfromtxt(path, delimiter=",", names=True)
         label = os.path.basename(path).replace(".csv", "")
@@ -47,7 +59,7 @@ def main():
                   f"{float(s['spall_strength']) / 1e9:.3f} GPa")
     ax.set_ylim(top=1.3 * ax.get_ylim()[1])  # room for the legend above the records
     ax.set_xlabel("time (us)")
-    ax.set_ylabel("free-surface velocity (m/s)")
+    ax.set_ylabel(args.ylabel)
     ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
