@@ -792,7 +792,7 @@ const std::array<ShapeSpec, 8>& shape_specs() {
       {"annulus", ShapeType::annulus, 2, {"type", "center", "inner_radius", "radius"}},
       {"box", ShapeType::box, 3, {"type", "min", "max"}},
       {"sphere", ShapeType::sphere, 3, {"type", "center", "radius"}},
-      {"cylinder", ShapeType::cylinder, 3, {"type", "center", "axis", "radius", "length"}},
+      {"cylinder", ShapeType::cylinder, 3, {"type", "center", "axis", "radius", "length", "nose"}},
       {"plate", ShapeType::plate, 3, {"type", "center", "axis", "thickness", "width"}},
   }};
   return specs;
@@ -896,6 +896,15 @@ Shape read_shape(const TableReader& t) {
     shape.axis = t.direction("axis").value_or(shape.axis);
     shape.radius = t.required_number("radius", greater_than(0.0));
     shape.length = t.required_number("length", greater_than(0.0));
+    shape.hemispherical_nose =
+        t.choice<bool>("nose", {{"flat", false}, {"hemispherical", true}}).value_or(false);
+    if (shape.hemispherical_nose && !(shape.length >= shape.radius)) {
+      t.fail(*t.find("length"), "key 'length' in " + t.name() +
+                                    " of a cylinder with a hemispherical nose must be at least "
+                                    "its radius = " +
+                                    detail::format_number(shape.radius) + ", got " +
+                                    detail::format_number(shape.length));
+    }
     break;
   case ShapeType::plate: {
     shape.center = t.required_position("center");

@@ -111,6 +111,12 @@ bool inside(const config::Shape& s, int dim, const Vec3& p) {
     const double along = dot(r, s.axis);
     if (along < 0.0 || along > s.length)
       return false;
+    const double nose_start = s.length - s.radius;
+    if (s.hemispherical_nose && along > nose_start) {
+      // Inside the hemisphere of the nose, centred on the axis at nose_start.
+      const double beyond = along - nose_start;
+      return dot(r, r) - along * along + beyond * beyond <= s.radius * s.radius;
+    }
     const double perp2 = dot(r, r) - along * along;
     return perp2 <= s.radius * s.radius;
   }

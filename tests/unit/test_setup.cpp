@@ -123,6 +123,42 @@ TEST(Setup, CylinderAndPlate) {
   }
 }
 
+// A round-nosed projectile: a cylinder of radius R whose last R of length is a hemisphere, on an
+// oblique axis. Its volume is pi R^2 (L - R) + (2/3) pi R^3; every particle lies behind the
+// nose's tip and within R of the axis, and within R of the nose's centre where it is past it.
+TEST(Setup, CylinderWithHemisphericalNose) {
+  const double R = 0.2, L = 1.0;
+  const config::Vec3 a{0.0, 0.6, 0.8};
+  const auto cfg = deck("3d",
+                        "{ type = \"cylinder\", center = [0.0, 0.0, 0.0], axis = [0.0, 0.6, "
+                        "0.8], radius = 0.2, length = 1.0, nose = \"hemispherical\" }",
+                        0.01);
+  ASSERT_TRUE(cfg.bodies[0].shape.hemispherical_nose);
+  core::ParticleStore s(3);
+  setup::build_particles(cfg, s);
+  const double volume =
+      std::numbers::pi * R * R * (L - R) + 2.0 / 3.0 * std::numbers::pi * R * R * R;
+  EXPECT_NEAR(total_mass(s) / (2.0 * volume), 1.0, 0.01);
+  for (std::size_t i = 0; i < s.n_real(); ++i) {
+    const double x = s.x[3 * i], y = s.x[3 * i + 1], z = s.x[3 * i + 2];
+    const double along = a[1] * y + a[2] * z;
+    ASSERT_LE(along, L);
+    if (along > L - R) {
+      const double beyond = along - (L - R);
+      ASSERT_LE(x * x + y * y + z * z - along * along + beyond * beyond, R * R * (1 + 1e-12));
+    }
+  }
+  // The flat cylinder of the same size holds the cap's difference, pi R^3 / 3, more.
+  const auto flat = deck("3d",
+                         "{ type = \"cylinder\", center = [0.0, 0.0, 0.0], axis = [0.0, 0.6, "
+                         "0.8], radius = 0.2, length = 1.0 }",
+                         0.01);
+  core::ParticleStore f(3);
+  setup::build_particles(flat, f);
+  EXPECT_NEAR((total_mass(f) - total_mass(s)) / (2.0 * std::numbers::pi * R * R * R / 3.0), 1.0,
+              0.05);
+}
+
 TEST(Setup, JitterIsBoundedAndDependsOnlyOnSeedAndId) {
   const std::string shape = "{ type = \"rectangle\", min = [0.0, 0.0], max = [1.0, 1.0] }";
   const auto a = deck("2d", shape, 0.1, "jitter = 0.2\n");

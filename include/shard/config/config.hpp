@@ -253,7 +253,9 @@ struct Shape {
   Vec3 min{0, 0, 0};
   Vec3 max{0, 0, 0};
   // disk, annulus, sphere: center, radius (annulus: inner_radius < radius).
-  // cylinder: center is the centre of the base, axis the unit axis, length along it.
+  // cylinder: center is the centre of the base, axis the unit axis, length along it; with
+  // hemispherical_nose the last `radius` of the length is a hemisphere (a round-nosed
+  // projectile, its nose towards +axis).
   // plate: a box given by its centre, its thickness along `axis` and lateral `width`.
   Vec3 center{0, 0, 0};
   double radius = 0.0;
@@ -262,6 +264,7 @@ struct Shape {
   double length = 0.0;
   double thickness = 0.0;
   std::array<double, 2> width{0, 0};
+  bool hemispherical_nose = false;
 };
 
 struct Body {
