@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <utility>
 
+#include <Eigen/Dense>
+
 namespace shard::analysis {
 namespace {
 
@@ -337,8 +339,13 @@ struct Sums {
   std::int64_t count = 0;
   double mass = 0.0;
   std::array<double, 3> mx{0, 0, 0}, mv{0, 0, 0};
+  // About the origin: sum m x_a x_b (xx, yy, zz, xy, yz, xz) and the angular momentum sum m x x v.
+  std::array<double, 6> mxx{0, 0, 0, 0, 0, 0};
+  std::array<double, 3> mxv{0, 0, 0};
   std::vector<std::pair<std::int32_t, double>> material_mass; // sorted by material
 };
+
+constexpr std::size_t reals_per_sum = 16; // mass, mx, mv, mxx, mxv
 
 // Partial sums of this rank's active particles, by label, each summed in (material, id) order.
 std::vector<Sums> local_sums(const FragmentInput& in, const std::vector<std::int64_t>& label) {
@@ -363,10 +370,20 @@ std::vector<Sums> local_sums(const FragmentInput& in, const std::vector<std::int
     const double m = in.m[i];
     s.count += 1;
     s.mass += m;
+    std::array<double, 3> x{0, 0, 0}, v{0, 0, 0};
     for (std::size_t d = 0; d < D; ++d) {
-      s.mx[d] += m * in.x[i * D + d];
-      s.mv[d] += m * in.v[i * D + d];
+      x[d] = in.x[i * D + d];
+      v[d] = in.v[i * D + d];
+      s.mx[d] += m * x[d];
+      s.mv[d] += m * v[d];
     }
+    const std::array<double, 6> xx{x[0] * x[0], x[1] * x[1], x[2] * x[2],
+                                   x[0] * x[1], x[1] * x[2], x[0] * x[2]};
+    for (std::size_t k = 0; k < 6; ++k)
+      s.mxx[k] += m * xx[k];
+    s.mxv[0] += m * (x[1] * v[2] - x[2] * v[1]);
+    s.mxv[1] += m * (x[2] * v[0] - x[0] * v[2]);
+    s.mxv[2] += m * (x[0] * v[1] - x[1] * v[0]);
     if (s.material_mass.empty() || s.material_mass.back().first != in.material[i]) {
       s.material_mass.emplace_back(in.material[i], 0.0);
     }
@@ -375,8 +392,8 @@ std::vector<Sums> local_sums(const FragmentInput& in, const std::vector<std::int
   return sums;
 }
 
-// Sums travel as int64 (label, count, material count, materials) and doubles (mass, mx, mv,
-// material masses).
+// Sums travel as int64 (label, count, material count, materials) and doubles (mass, mx, mv, mxx,
+// mxv, material masses).
 void pack(const std::vector<Sums>& sums, std::vector<std::int64_t>& ints,
           std::vector<double>& reals) {
   for (const Sums& s : sums) {
@@ -384,6 +401,8 @@ void pack(const std::vector<Sums>& sums, std::vector<std::int64_t>& ints,
     reals.push_back(s.mass);
     reals.insert(reals.end(), s.mx.begin(), s.mx.end());
     reals.insert(reals.end(), s.mv.begin(), s.mv.end());
+    reals.insert(reals.end(), s.mxx.begin(), s.mxx.end());
+    reals.insert(reals.end(), s.mxv.begin(), s.mxv.end());
     for (const auto& [material, mass] : s.material_mass) {
       ints.push_back(material);
       reals.push_back(mass);
@@ -403,7 +422,9 @@ std::vector<Sums> unpack(const std::vector<std::int64_t>& ints, const std::vecto
     s.mass = reals[r];
     std::copy_n(&reals[r + 1], 3, s.mx.begin());
     std::copy_n(&reals[r + 4], 3, s.mv.begin());
-    r += 7;
+    std::copy_n(&reals[r + 7], 6, s.mxx.begin());
+    std::copy_n(&reals[r + 13], 3, s.mxv.begin());
+    r += reals_per_sum;
     for (std::size_t k = 0; k < materials; ++k) {
       s.material_mass.emplace_back(static_cast<std::int32_t>(ints[i++]), reals[r++]);
     }
@@ -456,7 +477,10 @@ std::vector<Sums> merge(std::vector<Sums> parts) {
     for (std::size_t d = 0; d < 3; ++d) {
       s.mx[d] += part.mx[d];
       s.mv[d] += part.mv[d];
+      s.mxv[d] += part.mxv[d];
     }
+    for (std::size_t k = 0; k < 6; ++k)
+      s.mxx[k] += part.mxx[k];
     s.material_mass.insert(s.material_mass.end(), part.material_mass.begin(),
                            part.material_mass.end());
   }
@@ -476,7 +500,38 @@ std::vector<Sums> merge(std::vector<Sums> parts) {
   return merged;
 }
 
-Fragment fragment_from(const Sums& s, std::int64_t id) {
+// omega = I^-1 L about the centre of mass, from the sums about the origin (see Fragment).
+std::array<double, 3> angular_velocity(const Sums& s, int dim, bool axisymmetric) {
+  std::array<double, 3> omega{0, 0, 0};
+  if (dim < 2 || axisymmetric || !(s.mass > 0.0))
+    return omega;
+  Eigen::Vector3d X, V;
+  for (int d = 0; d < 3; ++d) {
+    X(d) = s.mx[static_cast<std::size_t>(d)] / s.mass;
+    V(d) = s.mv[static_cast<std::size_t>(d)] / s.mass;
+  }
+  Eigen::Matrix3d second; // sum m (x - X)(x - X)^T
+  second << s.mxx[0], s.mxx[3], s.mxx[5], s.mxx[3], s.mxx[1], s.mxx[4], s.mxx[5], s.mxx[4],
+      s.mxx[2];
+  second -= s.mass * X * X.transpose();
+  const Eigen::Matrix3d inertia = second.trace() * Eigen::Matrix3d::Identity() - second;
+  const Eigen::Vector3d L = Eigen::Vector3d(s.mxv[0], s.mxv[1], s.mxv[2]) - s.mass * X.cross(V);
+  if (dim == 2) {
+    if (inertia(2, 2) > 0.0)
+      omega[2] = L(2) / inertia(2, 2);
+    return omega;
+  }
+  // Below round-off relative to the largest moment, a direction has no inertia.
+  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix3d> solver;
+  solver.setThreshold(1e-12);
+  solver.compute(inertia);
+  const Eigen::Vector3d w = solver.solve(L);
+  for (int d = 0; d < 3; ++d)
+    omega[static_cast<std::size_t>(d)] = w(d);
+  return omega;
+}
+
+Fragment fragment_from(const Sums& s, std::int64_t id, int dim, bool axisymmetric) {
   Fragment f;
   f.id = id;
   f.mass = s.mass;
@@ -494,6 +549,7 @@ Fragment fragment_from(const Sums& s, std::int64_t id) {
       f.centre_of_mass[d] = s.mx[d] / s.mass;
       f.velocity[d] = s.mv[d] / s.mass;
     }
+    f.angular_velocity = angular_velocity(s, dim, axisymmetric);
   }
   return f;
 }
@@ -565,7 +621,8 @@ std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOpti
   std::vector<Fragment> fragments;
   fragments.reserve(table.size());
   for (const Sums& s : table) {
-    fragments.push_back(fragment_from(s, static_cast<std::int64_t>(fragments.size())));
+    fragments.push_back(
+        fragment_from(s, static_cast<std::int64_t>(fragments.size()), in.dim, in.axisymmetric));
   }
   if (fragment_of != nullptr) {
     fragment_of->assign(n, -1);
@@ -613,15 +670,17 @@ void write_fragments_csv(const std::string& path, const std::vector<Fragment>& f
   if (file == nullptr) {
     throw failure(errno);
   }
-  bool ok = std::fputs("fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles\n",
+  bool ok = std::fputs("fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles,"
+                       "wx_rad_s,wy_rad_s,wz_rad_s\n",
                        file) >= 0;
   for (std::size_t k = 0; ok && k < fragments.size(); ++k) {
     const Fragment& f = fragments[k];
-    ok =
-        std::fprintf(
-            file, "%" PRId64 ",%" PRId32 ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%" PRId64 "\n",
-            f.id, f.material, f.mass, f.centre_of_mass[0], f.centre_of_mass[1], f.centre_of_mass[2],
-            f.velocity[0], f.velocity[1], f.velocity[2], f.particles) > 0;
+    ok = std::fprintf(file,
+                      "%" PRId64 ",%" PRId32 ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%" PRId64
+                      ",%.17g,%.17g,%.17g\n",
+                      f.id, f.material, f.mass, f.centre_of_mass[0], f.centre_of_mass[1],
+                      f.centre_of_mass[2], f.velocity[0], f.velocity[1], f.velocity[2], f.particles,
+                      f.angular_velocity[0], f.angular_velocity[1], f.angular_velocity[2]) > 0;
   }
   const int error = ok ? 0 : errno;
   if (std::fclose(file) != 0 && ok) {

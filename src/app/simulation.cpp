@@ -115,6 +115,7 @@ std::vector<analysis::Fragment> fragments_of(const core::ParticleStore& s,
   const std::size_t nd = n * static_cast<std::size_t>(s.dim());
   analysis::FragmentInput in;
   in.dim = s.dim();
+  in.axisymmetric = cfg.run.geometry == config::Geometry::two_d_cylindrical;
   in.id = first_n(s.id, n);
   in.material = first_n(s.material, n);
   if (cfg.contact.enabled)

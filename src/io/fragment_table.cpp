@@ -157,6 +157,7 @@ void write_fragment_hdf5(MPI_Comm comm, const std::string& path,
     const auto masses = column<double>(fragments, &Fragment::mass);
     const auto centres = rows_of_three(fragments, &Fragment::centre_of_mass);
     const auto velocities = rows_of_three(fragments, &Fragment::velocity);
+    const auto spins = rows_of_three(fragments, &Fragment::angular_velocity);
     const auto particles = column<std::int64_t>(fragments, &Fragment::particles);
     const auto smallest = column<std::int64_t>(fragments, &Fragment::smallest_id);
     TableFile file(tmp_path);
@@ -170,6 +171,8 @@ void write_fragment_hdf5(MPI_Comm comm, const std::string& path,
     file.dataset("mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 1, masses.data(), "kg");
     file.dataset("centre_of_mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, centres.data(), "m");
     file.dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, velocities.data(), "m/s");
+    file.dataset("angular_velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, spins.data(),
+                 "rad/s");
     file.dataset("particles", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 1, particles.data(), "1");
     file.dataset("smallest_id", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 1, smallest.data(), "1");
     file.close();

@@ -89,6 +89,52 @@ TEST(Fragments, ThreeSeparateBlocksIn3D) {
   }
 }
 
+// A block spinning rigidly, v = V + w x (x - X), far from the origin: the fragment's angular
+// velocity is w (3D), its z component (2D planar), and zero in r-z; a row of particles, whose
+// inertia about its own line is zero, gets the minimum-norm w, that about the other axes.
+TEST(Fragments, AngularVelocityOfARigidlySpinningBlock) {
+  const std::array<double, 3> w{0.3, -1.2, 2.0}, V{5.0, 0.0, -1.0};
+  const auto spin = [](std::vector<Particle> set, const std::array<double, 3>& omega,
+                       const std::array<double, 3>& drift) {
+    std::array<double, 3> X{0, 0, 0};
+    for (const Particle& p : set)
+      for (std::size_t d = 0; d < 3; ++d)
+        X[d] += p.x[d] / static_cast<double>(set.size());
+    for (Particle& p : set) {
+      const std::array<double, 3> r{p.x[0] - X[0], p.x[1] - X[1], p.x[2] - X[2]};
+      p.v = {drift[0] + omega[1] * r[2] - omega[2] * r[1],
+             drift[1] + omega[2] * r[0] - omega[0] * r[2],
+             drift[2] + omega[0] * r[1] - omega[1] * r[0]};
+    }
+    return set;
+  };
+  Particle like;
+  like.h = 0.6;
+  const auto block = spin(lattice_block({4, 3, 5}, {100, -50, 20}, 0.5, like, 0), w, V);
+  const FragmentResult r3 = run_alone(3, block);
+  ASSERT_EQ(r3.table.size(), 1u);
+  for (std::size_t d = 0; d < 3; ++d)
+    EXPECT_NEAR(r3.table[0].angular_velocity[d], w[d], 1e-9) << d;
+
+  const auto square = spin(lattice_block({4, 3, 1}, {100, -50, 0}, 0.5, like, 0), {0.0, 0.0, w[2]},
+                           {V[0], V[1], 0.0});
+  const FragmentResult r2 = run_alone(2, square);
+  ASSERT_EQ(r2.table.size(), 1u);
+  EXPECT_NEAR(r2.table[0].angular_velocity[2], w[2], 1e-9);
+  EXPECT_EQ(r2.table[0].angular_velocity[0], 0.0);
+  auto rz = to_input(2, square);
+  rz.axisymmetric = true;
+  const auto table = find_fragments(rz, {}, MPI_COMM_SELF);
+  EXPECT_EQ(table.at(0).angular_velocity[2], 0.0);
+
+  const auto row = spin(lattice_block({6, 1, 1}, {100, -50, 20}, 0.5, like, 0), w, V);
+  const FragmentResult rr = run_alone(3, row);
+  ASSERT_EQ(rr.table.size(), 1u);
+  EXPECT_NEAR(rr.table[0].angular_velocity[0], 0.0, 1e-9); // about the row's own line
+  EXPECT_NEAR(rr.table[0].angular_velocity[1], w[1], 1e-9);
+  EXPECT_NEAR(rr.table[0].angular_velocity[2], w[2], 1e-9);
+}
+
 TEST(Fragments, ChainBrokenByOneFullyDamagedParticle) {
   std::vector<Particle> set = chain(11);
   set[5].damage = 1.0;
@@ -287,7 +333,8 @@ TEST(Fragments, WritesTheTableAsCsv) {
   std::ifstream file(path);
   std::string line;
   ASSERT_TRUE(std::getline(file, line));
-  EXPECT_EQ(line, "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles");
+  EXPECT_EQ(line, "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles,"
+                  "wx_rad_s,wy_rad_s,wz_rad_s");
   std::size_t rows = 0;
   while (std::getline(file, line)) {
     ASSERT_LT(rows, r.table.size());
@@ -297,13 +344,14 @@ TEST(Fragments, WritesTheTableAsCsv) {
     for (std::string cell; std::getline(row, cell, ',');) {
       cells.push_back(cell);
     }
-    ASSERT_EQ(cells.size(), 10u);
+    ASSERT_EQ(cells.size(), 13u);
     EXPECT_EQ(std::stoll(cells[0]), f.id);
     EXPECT_EQ(std::stoi(cells[1]), f.material);
     EXPECT_EQ(std::strtod(cells[2].c_str(), nullptr), f.mass); // %.17g round-trips exactly
     for (std::size_t d = 0; d < 3; ++d) {
       EXPECT_EQ(std::strtod(cells[3 + d].c_str(), nullptr), f.centre_of_mass[d]);
       EXPECT_EQ(std::strtod(cells[6 + d].c_str(), nullptr), f.velocity[d]);
+      EXPECT_EQ(std::strtod(cells[10 + d].c_str(), nullptr), f.angular_velocity[d]);
     }
     EXPECT_EQ(std::stoll(cells[9]), f.particles);
   }

@@ -181,17 +181,20 @@ TEST(FragmentOutput, TablesOfTwoBoxesAtTheEnd) {
   if (rank() == 0) {
     std::string header;
     const auto rows = read_csv_rows(out / "boxes_fragments.csv", header);
-    EXPECT_EQ(header, "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles");
+    EXPECT_EQ(header, "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles,"
+                      "wx_rad_s,wy_rad_s,wz_rad_s");
     ASSERT_EQ(rows.size(), 2u);
     double worst_offset = 0.0;
     for (std::size_t k = 0; k < 2; ++k) {
-      ASSERT_EQ(rows[k].size(), 10u);
+      ASSERT_EQ(rows[k].size(), 13u);
       EXPECT_EQ(rows[k][0], static_cast<double>(k));
       EXPECT_EQ(rows[k][1], 0.0);
       EXPECT_NEAR(rows[k][2], box_mass, 1e-12 * box_mass);
       for (std::size_t d = 0; d < 3; ++d)
         worst_offset = std::max(worst_offset, std::abs(rows[k][3 + d] - box_centres[k][d]));
       EXPECT_EQ(rows[k][9], 64.0);
+      for (std::size_t d = 0; d < 3; ++d) // boxes at rest do not spin
+        EXPECT_NEAR(rows[k][10 + d], 0.0, 1e-9) << d;
     }
     std::printf("[measured] centres of mass of the two boxes after 5 steps: largest offset %.1e m "
                 "from the box centres\n",
@@ -206,7 +209,7 @@ TEST(FragmentOutput, TablesOfTwoBoxesAtTheEnd) {
       const Dataset d = read_dataset(file, name);
       ASSERT_EQ(d.dims, std::vector<hsize_t>{2}) << name;
     }
-    for (const char* name : {"centre_of_mass", "velocity"}) {
+    for (const char* name : {"centre_of_mass", "velocity", "angular_velocity"}) {
       const Dataset d = read_dataset(file, name);
       ASSERT_EQ(d.dims, (std::vector<hsize_t>{2, 3})) << name;
     }

@@ -24,6 +24,7 @@ struct FragmentOptions {
 // The particles of this rank (real ones only), dim components of x and v interleaved.
 struct FragmentInput {
   int dim = 3;
+  bool axisymmetric = false;    // r-z: x and v are (r, z), and no fragment rotates
   std::vector<std::int64_t> id; // global ids, unique over all ranks
   std::vector<std::int32_t> material;
   std::vector<std::int32_t> group; // empty: one group
@@ -36,6 +37,11 @@ struct Fragment {
   double mass = 0.0;
   std::array<double, 3> centre_of_mass{0, 0, 0};
   std::array<double, 3> velocity{0, 0, 0}; // of the centre of mass (momentum / mass)
+  // rad/s, about the centre of mass: omega = I^-1 L of the particles as point masses, with
+  // L = sum m (x - X) x (v - V) and I = sum m (|x - X|^2 1 - (x - X)(x - X)^T) (the
+  // minimum-norm solution where I is singular: a row of particles does not spin about its own
+  // line). 2D planar: the z component only; 1D and r-z: zero.
+  std::array<double, 3> angular_velocity{0, 0, 0};
   std::int64_t particles = 0;
   std::int64_t smallest_id = 0; // smallest global particle id in it
 };
