@@ -649,7 +649,11 @@ std::vector<MaterialFragments> fragments_by_material(const std::vector<Fragment>
       it->material = f.material;
     }
     it->mass += f.mass;
-    it->largest_mass = std::max(it->largest_mass, f.mass);
+    if (f.mass > it->largest_mass) {
+      it->largest_mass = f.mass;
+      it->largest_velocity = f.velocity;
+      it->largest_angular_velocity = f.angular_velocity;
+    }
     if (f.particles > 1) {
       ++it->pieces;
       it->pieces_mass += f.mass;

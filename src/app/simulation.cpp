@@ -691,11 +691,16 @@ RunSummary Simulation::run() {
                   static_cast<long long>(sum.fragments), sum.largest_fragment_mass,
                   static_cast<long long>(sum.largest_fragment_particles),
                   sum.fragment_table.empty() ? "" : " -> ", sum.fragment_table.c_str());
+    const auto norm = [](const std::array<double, 3>& a) {
+      return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    };
     for (const auto& f : sum.material_fragments)
-      std::printf("    %s: largest %.4f of its %.4g kg; %lld piece(s) of 2 or more particles "
-                  "(%.4f of the mass), %lld single particle(s) (%.4f)\n",
+      std::printf("    %s: largest %.4f of its %.4g kg (at %.4g m/s, spinning at %.4g rad/s); %lld "
+                  "piece(s) of 2 or more particles (%.4f of the mass), %lld single particle(s) "
+                  "(%.4f)\n",
                   cfg_.materials[static_cast<std::size_t>(f.material)].name.c_str(),
-                  f.largest_mass / f.mass, f.mass, static_cast<long long>(f.pieces),
+                  f.largest_mass / f.mass, f.mass, norm(f.largest_velocity),
+                  norm(f.largest_angular_velocity), static_cast<long long>(f.pieces),
                   f.pieces_mass / f.mass, static_cast<long long>(f.dust), f.dust_mass / f.mass);
     for (const auto& p : sum.probes) {
       const auto& pb = p.pullback;

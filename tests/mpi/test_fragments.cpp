@@ -175,13 +175,17 @@ TEST(Fragments, StatisticsByMaterialSeparatePiecesFromSingleParticles) {
     f.particles = particles;
     return f;
   };
-  const std::vector<Fragment> table = {piece(1, 5.0, 4), piece(0, 3.0, 3), piece(0, 1.0, 1),
-                                       piece(0, 2.0, 2), piece(0, 1.5, 1)};
+  std::vector<Fragment> table = {piece(1, 5.0, 4), piece(0, 3.0, 3), piece(0, 1.0, 1),
+                                 piece(0, 2.0, 2), piece(0, 1.5, 1)};
+  table[1].velocity = {1.0, 2.0, 3.0};
+  table[1].angular_velocity = {0.0, 0.0, 4.0};
   const auto by = shard::analysis::fragments_by_material(table);
   ASSERT_EQ(by.size(), 2u);
   EXPECT_EQ(by[0].material, 0);
   EXPECT_DOUBLE_EQ(by[0].mass, 7.5);
   EXPECT_DOUBLE_EQ(by[0].largest_mass, 3.0);
+  EXPECT_EQ(by[0].largest_velocity, (std::array<double, 3>{1.0, 2.0, 3.0}));
+  EXPECT_EQ(by[0].largest_angular_velocity, (std::array<double, 3>{0.0, 0.0, 4.0}));
   EXPECT_EQ(by[0].pieces, 2);
   EXPECT_DOUBLE_EQ(by[0].pieces_mass, 5.0);
   EXPECT_EQ(by[0].dust, 2);

@@ -62,18 +62,20 @@ struct MaterialFragments {
   std::int32_t material = 0;
   double mass = 0.0;         // kg, of all its fragments
   double largest_mass = 0.0; // kg, its most massive fragment
-  std::int64_t pieces = 0;   // fragments of two or more particles
-  double pieces_mass = 0.0;  // kg, their mass
-  std::int64_t dust = 0;     // fragments of one particle
-  double dust_mass = 0.0;    // kg, their mass
+  // m/s and rad/s: that fragment's velocity and angular velocity (the first of equal masses)
+  std::array<double, 3> largest_velocity{0, 0, 0}, largest_angular_velocity{0, 0, 0};
+  std::int64_t pieces = 0;  // fragments of two or more particles
+  double pieces_mass = 0.0; // kg, their mass
+  std::int64_t dust = 0;    // fragments of one particle
+  double dust_mass = 0.0;   // kg, their mass
 };
 
 // The statistics of each material that has a fragment in `fragments`, by material index.
 std::vector<MaterialFragments> fragments_by_material(const std::vector<Fragment>& fragments);
 
-// CSV: header line "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles" then one
-// row per fragment, %.17g numbers. Throws std::runtime_error naming the path on failure. Call on
-// one rank.
+// CSV: header line "fragment,material,mass_kg,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,particles,wx_rad_s,
+// wy_rad_s,wz_rad_s" then one row per fragment, %.17g numbers. Throws std::runtime_error naming the
+// path on failure. Call on one rank.
 void write_fragments_csv(const std::string& path, const std::vector<Fragment>& fragments);
 
 } // namespace shard::analysis
