@@ -14,7 +14,7 @@ constexpr int intervals_per_rho0 = 2000; // grid spacing rho0 / 2000
 
 } // namespace
 
-ReferenceIsentrope::ReferenceIsentrope(const EquationOfState& eos, double rho0) : rho0_(rho0) {
+ReferenceIsentrope::ReferenceIsentrope(const EquationOfState& eos, double rho0) {
   if (!(rho0 > 0.0))
     throw std::invalid_argument("reference isentrope: rho0 must be positive");
   step_ = rho0 / intervals_per_rho0;

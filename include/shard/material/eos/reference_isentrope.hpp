@@ -25,7 +25,7 @@ public:
   double energy(double rho) const;
 
 private:
-  double rho0_, step_; // grid spacing in rho
+  double step_; // grid spacing in rho
   double rho_first_;
   std::vector<double> u_, slope_; // u_s and du_s/drho at the nodes
 };
