@@ -181,14 +181,7 @@ double acoustic_spall_strength(double rho0, double c0, double pullback) {
 }
 
 std::optional<double> bulk_sound_speed(const config::Material& material) {
-  switch (material.eos.type) {
-  case config::EosType::mie_gruneisen:
-    return material.eos.mie_gruneisen.c0;
-  case config::EosType::us_up:
-    return material.eos.us_up.c0;
-  default:
-    return std::nullopt;
-  }
+  return material::bulk_sound_speed(material.eos);
 }
 
 ProbeReport report_probe(const config::Probe& probe, const config::Material& material,

@@ -29,7 +29,7 @@ bool solid_mechanics(const Config& cfg) {
     if (b.type == BoundaryType::wall && b.friction > 0.0)
       return true;
   for (const auto& m : cfg.materials)
-    if (m.strength.type != StrengthType::hydrodynamic || m.artificial_stress.epsilon > 0.0 ||
+    if (material::has_strength(m.strength) || m.artificial_stress.epsilon > 0.0 ||
         m.damage.type != DamageType::none)
       return true;
   return false;
@@ -56,7 +56,7 @@ bool reports_fragments(const Config& cfg) {
 
 bool compaction(const Config& cfg) {
   for (const auto& m : cfg.materials)
-    if (m.eos.type == EosType::afc)
+    if (material::has_compaction(m.eos))
       return true;
   return false;
 }

@@ -1,4 +1,4 @@
-#include "deck_reader.hpp"
+#include "shard/config/deck_reader.hpp"
 
 #include <algorithm>
 #include <array>

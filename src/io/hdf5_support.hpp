@@ -3,10 +3,15 @@
 // string types and the serial file access. Private to src/io.
 #include <hdf5.h>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 
 namespace shard::io::detail {
+
+// The particle dump's root attributes `format` and `format_version` (hdf5_dump.hpp).
+constexpr const char* dump_format_name = "shard-dump";
+constexpr std::int64_t dump_format_version = 1;
 
 // Turns off HDF5's automatic printing of its error stack (the callers report errors).
 void silence_hdf5();

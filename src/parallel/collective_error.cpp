@@ -1,24 +1,32 @@
 #include "shard/parallel/collective_error.hpp"
 
-#include <algorithm>
-#include <climits>
-#include <cstddef>
 #include <stdexcept>
+#include <utility>
+
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::parallel {
 
 void throw_if_rank0_failed(MPI_Comm comm, std::string error, const std::string& context) {
-  unsigned long long size = error.size();
-  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
-  if (size == 0)
+  broadcast(comm, error, 0);
+  if (error.empty())
     return;
-  error.resize(size);
-  for (std::size_t offset = 0; offset < size;) {
-    const int chunk = static_cast<int>(std::min<std::size_t>(size - offset, INT_MAX));
-    MPI_Bcast(error.data() + offset, chunk, MPI_CHAR, 0, comm);
-    offset += static_cast<std::size_t>(chunk);
-  }
   throw std::runtime_error(context.empty() ? error : context + ": " + error);
+}
+
+CollectiveCheck::CollectiveCheck(MPI_Comm comm, std::string context)
+    : comm_(comm), context_(std::move(context)), rank_(parallel::rank(comm)),
+      size_(parallel::size(comm)) {}
+
+void CollectiveCheck::agree(bool ok, const std::string& message) const {
+  const int first_failed = min(comm_, ok ? size_ : rank_);
+  if (first_failed == size_)
+    return;
+  std::string text;
+  if (rank_ == first_failed)
+    text = size_ > 1 ? "rank " + std::to_string(rank_) + ": " + message : message;
+  broadcast(comm_, text, first_failed);
+  throw std::runtime_error(context_ + ": " + text);
 }
 
 } // namespace shard::parallel

@@ -88,7 +88,7 @@ TEST(AfcImpact, FspPerforatesTheAshcretePanel) {
   auto cfg = benchmark_deck("fsp_ashcrete_rz.toml");
   cfg.run.end_time = 2e-5;
   const auto r = run_impact(cfg, 1);
-  const double t_max = cfg.materials[1].eos.afc.t_max;
+  const double t_max = std::get<material::AfcEosParameters>(cfg.materials[1].eos.model).t_max;
   std::printf("[measured] FSP into Ashcrete (r-z, deck resolution, 20 us): exit velocity %.1f m/s "
               "(experiment 829 +- 6.5); lowest concrete pressure %.4g Pa (-T_max = %.4g); "
               "largest compaction mu_max = %.4f; %g fully damaged concrete particles\n",
@@ -96,7 +96,8 @@ TEST(AfcImpact, FspPerforatesTheAshcretePanel) {
   EXPECT_NEAR(r.fsp_velocity / 780.1, 1.0, 0.02);       // regression bound: 780.1 m/s (2026-12)
   EXPECT_GE(r.lowest_pressure, -t_max * (1.0 + 1e-12)); // the tension cut-off, to round-off
   // The panel crushes (mu_max 0.37 measured, mu_crush 0.0068) and fails (1219 particles at D = 1).
-  EXPECT_GT(r.largest_compaction, cfg.materials[1].eos.afc.mu_crush);
+  EXPECT_GT(r.largest_compaction,
+            std::get<material::AfcEosParameters>(cfg.materials[1].eos.model).mu_crush);
   EXPECT_GT(r.fully_damaged, 0.0);
 }
 
@@ -130,7 +131,8 @@ TEST(AfcImpact, ThreeDAgreesWithRZ) {
   std::printf("[measured] FSP velocity at 4 us: r-z %.1f m/s, 3D %.1f m/s (%+.2f%%)\n",
               a.fsp_velocity, b.fsp_velocity, 100.0 * (b.fsp_velocity / a.fsp_velocity - 1.0));
   EXPECT_NEAR(b.fsp_velocity / a.fsp_velocity, 1.0, 0.03); // measured +1.16% (2026-12)
-  EXPECT_GE(b.lowest_pressure, -d3.materials[1].eos.afc.t_max * (1.0 + 1e-12));
+  EXPECT_GE(b.lowest_pressure,
+            -std::get<material::AfcEosParameters>(d3.materials[1].eos.model).t_max * (1.0 + 1e-12));
 }
 
 TEST(AfcImpactValidation, StackedPanelsAtDeckResolution) {
@@ -141,7 +143,7 @@ TEST(AfcImpactValidation, StackedPanelsAtDeckResolution) {
   const auto cfg = config::load_deck(std::string(SHARD_SOURCE_DIR) +
                                      "/inputs/benchmarks/fsp_ashcrete_stacked_rz.toml");
   const auto r = run_impact(cfg, 1);
-  const double t_max = cfg.materials[1].eos.afc.t_max;
+  const double t_max = std::get<material::AfcEosParameters>(cfg.materials[1].eos.model).t_max;
   std::printf("[measured] FSP through two stacked Ashcrete panels (r-z, deck resolution, 50 us): "
               "exit velocity %.1f m/s (experiment 637 +- 9.6, seed 002's FEA 539, SPH 540); "
               "lowest concrete pressure %.4g Pa; largest compaction mu_max = %.4f; %g fully "
@@ -185,7 +187,8 @@ TEST(AfcImpact, StackedPanelsThreeDAgreesWithRZ) {
               a.fsp_velocity, b.fsp_velocity, 100.0 * (b.fsp_velocity / a.fsp_velocity - 1.0));
   EXPECT_LT(a.fsp_velocity, 1000.0); // the panels have slowed it
   EXPECT_NEAR(b.fsp_velocity / a.fsp_velocity, 1.0, 0.051);
-  EXPECT_GE(b.lowest_pressure, -d3.materials[1].eos.afc.t_max * (1.0 + 1e-12));
+  EXPECT_GE(b.lowest_pressure,
+            -std::get<material::AfcEosParameters>(d3.materials[1].eos.model).t_max * (1.0 + 1e-12));
 }
 
 TEST(AfcImpactValidation, StackedPanelsInThreeD) {
@@ -205,5 +208,6 @@ TEST(AfcImpactValidation, StackedPanelsInThreeD) {
               b.fully_damaged);
   EXPECT_NEAR(b.fsp_velocity / a.fsp_velocity, 1.0, 0.051);
   EXPECT_NEAR(b.fsp_velocity / 637.0, 1.0, 0.05);
-  EXPECT_GE(b.lowest_pressure, -d3.materials[1].eos.afc.t_max * (1.0 + 1e-12));
+  EXPECT_GE(b.lowest_pressure,
+            -std::get<material::AfcEosParameters>(d3.materials[1].eos.model).t_max * (1.0 + 1e-12));
 }

@@ -16,11 +16,13 @@ using namespace shard;
 TEST(ElasticPlasticPiston, CopperFrontsAndHel) {
   auto cfg = verification::verification_deck("elastic_plastic_piston");
   const auto& mat = cfg.materials[0];
-  const double rho0 = mat.density, G = mat.strength.shear_modulus, Y = mat.strength.yield_stress;
+  const double rho0 = mat.density, G = mat.strength.shear_modulus,
+               Y = std::get<material::ElasticPlasticParameters>(mat.strength.model).yield_stress;
   const double up = -cfg.bodies[0].velocity[0];
   const auto eos = material::make_equation_of_state(mat.eos);
   const auto ref = analysis::elastic_plastic_piston(*eos, rho0, G, Y, up);
-  const double K = rho0 * mat.eos.mie_gruneisen.c0 * mat.eos.mie_gruneisen.c0;
+  const double K = rho0 * std::get<material::MieGruneisenParameters>(mat.eos.model).c0 *
+                   std::get<material::MieGruneisenParameters>(mat.eos.model).c0;
   const double nu = (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
   const double hel = Y * (1.0 - nu) / (1.0 - 2.0 * nu);
 

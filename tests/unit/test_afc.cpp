@@ -61,14 +61,14 @@ TEST(AfcPressure, TheTableGapsAsShardReadsThem) {
   // make the locked solid softer than the porous elastic concrete, so the deck must give k_lock.
   EXPECT_NEAR(K1 + 2.0 * K2 * ml + 3.0 * K3 * ml * ml, 8.0465e9, 1e6);
   EXPECT_NEAR(Ke, 8.862e9, 1e6);
-  EXPECT_EQ(ashcrete().eos.afc.k_lock, Klock);
+  EXPECT_EQ(std::get<material::AfcEosParameters>(ashcrete().eos.model).k_lock, Klock);
   EXPECT_NEAR(PL, 662.8e6, 0.1e6);
   EXPECT_NEAR(cubic(mc), 41.85e6, 0.01e6);
 }
 
 TEST(AfcPressure, UniaxialCompressionPastLockAndBack) {
   const auto m = ashcrete();
-  const material::AfcPressure eos(m.density, m.eos.afc);
+  const material::AfcPressure eos(m.density, std::get<material::AfcEosParameters>(m.eos.model));
   double mu_max = 0.0;
   const auto at = [&](double mu) {
     mu_max = std::max(mu_max, mu);
@@ -97,7 +97,7 @@ TEST(AfcPressure, UnloadAndReloadInTheCrushingZone) {
   // From mu_max = 0.07 the modulus lies between Ke and k_lock in proportion to
   // (mu_max - mu_crush) / (mu_lock - mu_crush).
   const auto m = ashcrete();
-  const material::AfcPressure eos(m.density, m.eos.afc);
+  const material::AfcPressure eos(m.density, std::get<material::AfcEosParameters>(m.eos.model));
   const double mu_max = 0.07;
   const double Ku = Ke + (Klock - Ke) * (mu_max - mc) / (ml - mc);
   EXPECT_NEAR(eos.unloading_modulus(mu_max), Ku, 1.0);
@@ -113,7 +113,7 @@ TEST(AfcPressure, UnloadAndReloadInTheCrushingZone) {
 
 TEST(AfcPressure, TensionNeverBelowMinusTmax) {
   const auto m = ashcrete();
-  const material::AfcPressure eos(m.density, m.eos.afc);
+  const material::AfcPressure eos(m.density, std::get<material::AfcEosParameters>(m.eos.model));
   for (const double mu_max : {0.0, 0.003, 0.05, 0.2})
     for (int k = 0; k <= 100; ++k) {
       const double mu = mu_max - 0.3 * k / 100.0;
@@ -151,7 +151,7 @@ TEST(AfcStrength, TriaxialYieldLiesOnTheSurface) {
   // for triaxial extension, on psi times the compression value.
   const auto m = ashcrete();
   const material::SolidResponse solid({m});
-  const double psi = m.strength.afc.extension_ratio;
+  const double psi = std::get<material::AfcStrengthParameters>(m.strength.model).extension_ratio;
   for (const double confining : {0.0, 10e6, 50e6, 100e6, 300e6, 800e6}) {
     double q = C1 - C2; // fixed point of q = f(s_c + q/3)
     for (int it = 0; it < 200; ++it)
@@ -185,7 +185,8 @@ TEST(AfcStrength, TriaxialYieldLiesOnTheSurface) {
 
 TEST(AfcStrength, TensionSurfaceRateFactorAndDamage) {
   const auto m = ashcrete();
-  const material::AfcStrength afc(m.strength.shear_modulus, m.strength.afc);
+  const material::AfcStrength afc(m.strength.shear_modulus,
+                                  std::get<material::AfcStrengthParameters>(m.strength.model));
   material::StrengthState st;
   st.pressure = 0.0;
   EXPECT_NEAR(afc.yield_stress(st), C1 - C2, 1e-6);
@@ -214,7 +215,8 @@ TEST(AfcStrength, TensionSurfaceRateFactorAndDamage) {
 
 TEST(AfcDamage, Equation9AlongPrescribedPaths) {
   const auto m = ashcrete();
-  const material::AfcStrength afc(m.strength.shear_modulus, m.strength.afc);
+  const material::AfcStrength afc(m.strength.shear_modulus,
+                                  std::get<material::AfcStrengthParameters>(m.strength.model));
   material::StrengthState st;
   // (a) Shear at P = 100 MPa: D = sum dep / (P D1) = 100 x 1e-4 / 0.0311742.
   double D = 0.0, mu_max = 0.0;
@@ -248,9 +250,8 @@ TEST(AfcDamage, Equation9AlongPrescribedPaths) {
 // residual surface, while a fully damaged elastic-plastic one carries no deviator.
 TEST(AfcStrength, FullyDamagedConcreteShearsOnItsResidualSurface) {
   config::Material steel;
-  steel.strength.type = config::StrengthType::elastic_plastic;
+  steel.strength.model = material::ElasticPlasticParameters{.yield_stress = 1e9};
   steel.strength.shear_modulus = 80e9;
-  steel.strength.yield_stress = 1e9;
   const material::SolidResponse solid({ashcrete(), steel});
   core::ParticleStore s(3);
   s.enable_solid();
@@ -277,7 +278,8 @@ TEST(AfcStrength, FullyDamagedConcreteShearsOnItsResidualSurface) {
   s.stress_deviator[3] = 1e9;
   s.strain_rate[0] = 0.0;
   solid.plastic_return(s, false, 0.0);
-  const material::AfcStrength afc(G, ashcrete().strength.afc);
+  const material::AfcStrength afc(
+      G, std::get<material::AfcStrengthParameters>(ashcrete().strength.model));
   material::StrengthState st;
   st.pressure = 50e6;
   st.damage = 1.0;
@@ -286,7 +288,9 @@ TEST(AfcStrength, FullyDamagedConcreteShearsOnItsResidualSurface) {
   EXPECT_NEAR(
       residual,
       (C1 - C1 * std::exp(-An * 50e6) + C4 * 50e6) *
-          material::willam_warnke(std::numbers::pi / 6.0, ashcrete().strength.afc.extension_ratio),
+          material::willam_warnke(
+              std::numbers::pi / 6.0,
+              std::get<material::AfcStrengthParameters>(ashcrete().strength.model).extension_ratio),
       1e-3 * residual);
   EXPECT_GT(residual, 10e6);
   EXPECT_NEAR(SymmetricTensor::load(&s.stress_deviator[0]).von_mises(), residual, 1e-9 * residual);

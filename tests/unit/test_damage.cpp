@@ -277,8 +277,8 @@ TEST(JohnsonCookFailure, FailureStrainOf4340Steel) {
 
 TEST(JohnsonCookFailure, DamageIsTheSumOfPlasticStrainOverFailureStrain) {
   config::JohnsonCookFailureParameters p{0.05, 3.44, -2.12, 0.0, 0.0, 1.0};
-  config::StrengthParameters strength;
-  strength.type = config::StrengthType::elastic_plastic;
+  material::StrengthParameters strength;
+  strength.model = material::ElasticPlasticParameters{};
   const material::JohnsonCookFailure model(p, strength);
   // Uniaxial tension 300 MPa: S_xx = 200 MPa, S_yy = S_zz = -100 MPa, p = -100 MPa.
   auto s = one_particle(100e6, 0, false);
@@ -302,9 +302,8 @@ TEST(JohnsonCookFailure, DamageIsTheSumOfPlasticStrainOverFailureStrain) {
 TEST(DamageCoupling, JohnsonCookFailureLeavesTheParticleIntactUntilItFails) {
   const auto material_with = [](config::DamageType type) {
     config::Material m;
-    m.strength.type = config::StrengthType::elastic_plastic;
+    m.strength.model = material::ElasticPlasticParameters{.yield_stress = 1e9};
     m.strength.shear_modulus = G;
-    m.strength.yield_stress = 1e9;
     if (type == config::DamageType::johnson_cook) {
       m.damage.type = type;
       m.damage.johnson_cook = {0.05, 3.44, -2.12, 0.0, 0.0, 1.0};
@@ -347,7 +346,7 @@ TEST(DamageCoupling, JohnsonCookFailureLeavesTheParticleIntactUntilItFails) {
 TEST(DamageCoupling, TensionScalesAndFullDamageRelievesTheDeviator) {
   config::Config cfg;
   config::Material m;
-  m.strength.type = config::StrengthType::elastic;
+  m.strength.model = material::ElasticParameters{};
   m.strength.shear_modulus = G;
   m.damage = grady_kipp(3, true);
   cfg.materials.push_back(m);
@@ -371,17 +370,16 @@ TEST(DamageCoupling, TensionScalesAndFullDamageRelievesTheDeviator) {
 
 TEST(DamageCoupling, YieldFallsLinearlyAndShearModulusMayScale) {
   config::Material m;
-  m.strength.type = config::StrengthType::elastic_plastic;
+  m.strength.model = material::ElasticPlasticParameters{.yield_stress = 1e9};
   m.strength.shear_modulus = G;
-  m.strength.yield_stress = 1e9;
   m.damage = grady_kipp(3, true);
   m.damage.scale_shear_modulus = true;
   const auto model = material::make_strength_model(m.strength);
   material::StrengthState st;
   st.damage = 0.4;
   EXPECT_DOUBLE_EQ(model->yield_stress(st), 0.6e9);
-  config::StrengthParameters elastic;
-  elastic.type = config::StrengthType::elastic;
+  material::StrengthParameters elastic;
+  elastic.model = material::ElasticParameters{};
   elastic.shear_modulus = G;
   st.damage = 1.0;
   EXPECT_EQ(material::make_strength_model(elastic)->yield_stress(st), 0.0); // not NaN
@@ -398,7 +396,7 @@ TEST(DamageCoupling, YieldFallsLinearlyAndShearModulusMayScale) {
 TEST(DamageSeparation, SmoothingLengthShrinksToEightTenths) {
   config::Config cfg;
   config::Material m;
-  m.strength.type = config::StrengthType::elastic;
+  m.strength.model = material::ElasticParameters{};
   m.strength.shear_modulus = G;
   m.damage = grady_kipp(3, true);
   m.damage.separation = config::Separation::smoothing_length;

@@ -85,8 +85,10 @@ TEST(Deck, MinimalDeckTakesDefaults) {
   ASSERT_EQ(c.materials.size(), 1u);
   EXPECT_EQ(c.materials[0].name, "gas");
   EXPECT_DOUBLE_EQ(c.materials[0].density, 1.0);
-  EXPECT_EQ(c.materials[0].eos.type, EosType::ideal_gas);
-  EXPECT_DOUBLE_EQ(c.materials[0].eos.gamma, 1.4);
+  ASSERT_TRUE(
+      std::holds_alternative<shard::material::IdealGasParameters>(c.materials[0].eos.model));
+  EXPECT_DOUBLE_EQ(std::get<shard::material::IdealGasParameters>(c.materials[0].eos.model).gamma,
+                   1.4);
   EXPECT_EQ(c.materials[0].where.line, 5);
   EXPECT_EQ(c.materials[0].where.column, 1);
 
@@ -212,7 +214,8 @@ normal = [0, 0, 1]
 
   ASSERT_EQ(c.materials.size(), 2u);
   EXPECT_DOUBLE_EQ(c.materials[1].density, 7830.0);
-  EXPECT_DOUBLE_EQ(c.materials[1].eos.gamma, 3.0);
+  EXPECT_DOUBLE_EQ(std::get<shard::material::IdealGasParameters>(c.materials[1].eos.model).gamma,
+                   3.0);
 
   ASSERT_EQ(c.bodies.size(), 2u);
   const Body& sphere = c.bodies[0];

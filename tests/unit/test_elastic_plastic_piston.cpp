@@ -15,11 +15,8 @@ namespace {
 
 std::unique_ptr<material::EquationOfState> copper(double s1, double gamma0) {
   config::EosParameters p;
-  p.type = config::EosType::mie_gruneisen;
   p.rho0 = 8930.0;
-  p.mie_gruneisen.c0 = 3940.0;
-  p.mie_gruneisen.s1 = s1;
-  p.mie_gruneisen.gamma0 = gamma0;
+  p.model = material::MieGruneisenParameters{.c0 = 3940.0, .s1 = s1, .gamma0 = gamma0};
   return material::make_equation_of_state(p);
 }
 

@@ -78,8 +78,7 @@ TEST(FreeSurfaceProbe, RecordOnlyProbeIsNotAnalysed) {
   probe.pullback = false;
   config::Material m;
   m.density = 7830.0;
-  m.eos.type = config::EosType::us_up;
-  m.eos.us_up.c0 = 4578.0;
+  m.eos.model = material::UsUpParameters{.c0 = 4578.0};
   std::vector<analysis::ProbeSample> record;
   for (const double v : {1074.0, 900.0, 700.0, 600.0})
     record.push_back({static_cast<std::int64_t>(record.size()),
@@ -96,10 +95,9 @@ TEST(FreeSurfaceProbe, RecordOnlyProbeIsNotAnalysed) {
 
 TEST(FreeSurfaceProbe, SoundSpeedOfTheEquationOfState) {
   config::Material m;
-  m.eos.type = config::EosType::us_up;
-  m.eos.us_up.c0 = 4578.0;
+  m.eos.model = material::UsUpParameters{.c0 = 4578.0};
   EXPECT_EQ(analysis::bulk_sound_speed(m), 4578.0);
-  m.eos.type = config::EosType::ideal_gas;
+  m.eos.model = material::IdealGasParameters{};
   EXPECT_FALSE(analysis::bulk_sound_speed(m).has_value());
 }
 

@@ -100,17 +100,10 @@ config::Config load_library_file(const std::filesystem::path& path) {
   return config::parse_deck(deck_with(text, *name), path.string());
 }
 
-double bulk_sound_speed(const config::EosParameters& eos) {
-  switch (eos.type) {
-  case config::EosType::mie_gruneisen:
-    return eos.mie_gruneisen.c0;
-  case config::EosType::us_up:
-    return eos.us_up.c0;
-  case config::EosType::afc: // the elastic bulk wave speed sqrt(Ke / rho0)
-    return std::sqrt(eos.afc.p_crush / eos.afc.mu_crush / eos.rho0);
-  default:
-    return 0.0;
-  }
+double reference_wave_speed(const config::EosParameters& eos) {
+  if (const auto* afc = std::get_if<material::AfcEosParameters>(&eos.model))
+    return std::sqrt(afc->p_crush / afc->mu_crush / eos.rho0); // the elastic bulk wave speed
+  return material::bulk_sound_speed(eos).value_or(0.0);
 }
 
 } // namespace
@@ -140,8 +133,9 @@ TEST(MaterialLibrary, EveryFileLoadsAsOneSolidMaterial) {
     const config::Material& m = c.materials.front();
     EXPECT_EQ(m.name, *name);
     EXPECT_GT(m.density, 0.0);
-    EXPECT_TRUE(m.eos.type == config::EosType::mie_gruneisen ||
-                m.eos.type == config::EosType::us_up || m.eos.type == config::EosType::afc)
+    EXPECT_TRUE(std::holds_alternative<material::MieGruneisenParameters>(m.eos.model) ||
+                std::holds_alternative<material::UsUpParameters>(m.eos.model) ||
+                std::holds_alternative<material::AfcEosParameters>(m.eos.model))
         << "the EOS must be \"mie-gruneisen\", \"us-up\" or \"afc\"";
     EXPECT_EQ(m.eos.rho0, m.density);
   }
@@ -154,7 +148,7 @@ TEST(MaterialLibrary, EquationOfStateIsUnstressedAtTheReferenceState) {
     ASSERT_EQ(c.materials.size(), 1u);
     const config::EosParameters& eos = c.materials.front().eos;
     const double rho0 = eos.rho0;
-    const double c0 = bulk_sound_speed(eos);
+    const double c0 = reference_wave_speed(eos);
     ASSERT_GT(c0, 0.0);
 
     const auto model = material::make_equation_of_state(eos);
@@ -171,7 +165,7 @@ TEST(MaterialLibrary, StrengthModelHasAPlausibleFlowStress) {
     const config::Config c = load_library_file(path);
     ASSERT_EQ(c.materials.size(), 1u);
     const config::StrengthParameters& strength = c.materials.front().strength;
-    if (strength.type == config::StrengthType::hydrodynamic) {
+    if (!material::has_strength(strength)) {
       continue;
     }
     const auto model = material::make_strength_model(strength);
@@ -228,8 +222,8 @@ TEST(MaterialLibrary, Steel4340MatchesSeed002Table2) {
   const config::Config c = load_library_file(*steel);
   ASSERT_EQ(c.materials.size(), 1u);
   const config::StrengthParameters& strength = c.materials.front().strength;
-  ASSERT_EQ(strength.type, config::StrengthType::johnson_cook);
-  const config::JohnsonCookParameters& jc = strength.johnson_cook;
+  ASSERT_TRUE(std::holds_alternative<material::JohnsonCookParameters>(strength.model));
+  const auto& jc = std::get<material::JohnsonCookParameters>(strength.model);
   EXPECT_EQ(jc.A, 792e6);
   EXPECT_EQ(jc.B, 510e6);
   EXPECT_EQ(jc.n, 0.26);

@@ -19,8 +19,8 @@ using namespace shard;
 // 4340 steel, Steinberg's linear Us-Up (the spall decks).
 constexpr double rho0 = 7830.0, c0 = 4578.0, s_slope = 1.33;
 
-config::UsUpParameters steel(double gamma0) {
-  config::UsUpParameters p;
+material::UsUpParameters steel(double gamma0) {
+  material::UsUpParameters p;
   p.c0 = c0;
   p.s = s_slope;
   p.gamma0 = gamma0;
@@ -105,14 +105,10 @@ TEST(ReferenceIsentrope, TensionCutOffCapsTheStoredEnergy) {
 config::Material johnson_cook_copper() {
   config::Material m;
   m.density = 8960.0;
-  m.eos.type = config::EosType::us_up;
   m.eos.rho0 = 8960.0;
-  m.eos.us_up.c0 = 3940.0;
-  m.eos.us_up.s = 1.489;
-  m.eos.us_up.gamma0 = 2.02;
-  m.strength.type = config::StrengthType::johnson_cook;
+  m.eos.model = material::UsUpParameters{.c0 = 3940.0, .s = 1.489, .gamma0 = 2.02};
   m.strength.shear_modulus = 47.7e9;
-  auto& jc = m.strength.johnson_cook;
+  auto& jc = m.strength.model.emplace<material::JohnsonCookParameters>();
   jc.A = 90e6;
   jc.B = 292e6;
   jc.n = 0.31;

@@ -20,8 +20,11 @@ namespace {
 using namespace shard;
 using material::AnalyticEquationOfState;
 using material::MieGruneisen;
+using material::MieGruneisenParameters;
 using material::Tillotson;
+using material::TillotsonParameters;
 using material::UsUp;
+using material::UsUpParameters;
 
 // Copper: Us = 3940 + 1.49 up (m/s), Gamma0 = 1.99, rho0 = 8930 kg/m^3.
 constexpr double cu_rho0 = 8930.0;
@@ -30,9 +33,9 @@ constexpr double cu_s = 1.49;
 constexpr double cu_gamma0 = 1.99;
 const std::vector<double> particle_velocities{100.0, 500.0, 1000.0, 2000.0};
 
-config::MieGruneisenParameters copper_mie_gruneisen(double gamma0, double a, double s2 = 0.0,
-                                                    double s3 = 0.0) {
-  config::MieGruneisenParameters m;
+material::MieGruneisenParameters copper_mie_gruneisen(double gamma0, double a, double s2 = 0.0,
+                                                      double s3 = 0.0) {
+  material::MieGruneisenParameters m;
   m.c0 = cu_c0;
   m.s1 = cu_s;
   m.s2 = s2;
@@ -42,8 +45,8 @@ config::MieGruneisenParameters copper_mie_gruneisen(double gamma0, double a, dou
   return m;
 }
 
-config::UsUpParameters copper_us_up() {
-  config::UsUpParameters m;
+material::UsUpParameters copper_us_up() {
+  material::UsUpParameters m;
   m.c0 = cu_c0;
   m.s = cu_s;
   m.gamma0 = cu_gamma0;
@@ -52,8 +55,8 @@ config::UsUpParameters copper_us_up() {
 
 // Granite (Benz & Asphaug 1999).
 constexpr double granite_rho0 = 2680.0;
-config::TillotsonParameters granite() {
-  config::TillotsonParameters m;
+material::TillotsonParameters granite() {
+  material::TillotsonParameters m;
   m.A = 18e9;
   m.B = 18e9;
   m.a = 0.5;
@@ -85,7 +88,7 @@ HugoniotState jump(double rho0, double us, double up) {
 
 // Steinberg's Us(up): Us = c0 + s1 up + s2 up^2/Us + s3 up^3/Us^2, solved by Newton's method on
 // Us^3 - (c0 + s1 up) Us^2 - s2 up^2 Us - s3 up^3 = 0 from the linear value.
-double steinberg_shock_speed(const config::MieGruneisenParameters& m, double up) {
+double steinberg_shock_speed(const material::MieGruneisenParameters& m, double up) {
   const double lin = m.c0 + m.s1 * up;
   double us = lin;
   for (int it = 0; it < 50; ++it) {
@@ -371,14 +374,15 @@ TEST(SolidEos, DeckReadsMieGruneisen) {
   const auto c = deck_with_eos(
       R"({ type = "mie-gruneisen", c0 = 3940, s1 = 1.49, gamma0 = 1.99, p_min = -1e9 })");
   const auto& p = c.materials[0].eos;
-  EXPECT_EQ(p.type, config::EosType::mie_gruneisen);
+  ASSERT_TRUE(std::holds_alternative<MieGruneisenParameters>(p.model));
+  const auto& mg = std::get<MieGruneisenParameters>(p.model);
   EXPECT_EQ(p.rho0, 8930.0);
-  EXPECT_EQ(p.mie_gruneisen.c0, 3940.0);
-  EXPECT_EQ(p.mie_gruneisen.s1, 1.49);
-  EXPECT_EQ(p.mie_gruneisen.s2, 0.0);
-  EXPECT_EQ(p.mie_gruneisen.s3, 0.0);
-  EXPECT_EQ(p.mie_gruneisen.gamma0, 1.99);
-  EXPECT_EQ(p.mie_gruneisen.a, 0.0);
+  EXPECT_EQ(mg.c0, 3940.0);
+  EXPECT_EQ(mg.s1, 1.49);
+  EXPECT_EQ(mg.s2, 0.0);
+  EXPECT_EQ(mg.s3, 0.0);
+  EXPECT_EQ(mg.gamma0, 1.99);
+  EXPECT_EQ(mg.a, 0.0);
   EXPECT_EQ(p.p_min, -1e9);
   const auto eos = material::make_equation_of_state(p);
   const auto h = jump(cu_rho0, cu_c0 + cu_s * 500.0, 500.0);
@@ -389,8 +393,8 @@ TEST(SolidEos, DeckReadsMieGruneisen) {
 TEST(SolidEos, DeckReadsUsUp) {
   const auto c = deck_with_eos(R"({ type = "us-up", c0 = 3940, s = 1.49, gamma0 = 1.99 })");
   const auto& p = c.materials[0].eos;
-  EXPECT_EQ(p.type, config::EosType::us_up);
-  EXPECT_EQ(p.us_up.s, 1.49);
+  ASSERT_TRUE(std::holds_alternative<UsUpParameters>(p.model));
+  EXPECT_EQ(std::get<UsUpParameters>(p.model).s, 1.49);
   EXPECT_EQ(p.p_min, -std::numeric_limits<double>::infinity());
   const auto eos = material::make_equation_of_state(p);
   const auto h = jump(cu_rho0, cu_c0 + cu_s * 1000.0, 1000.0);
@@ -402,9 +406,9 @@ TEST(SolidEos, DeckReadsTillotson) {
       deck_with_eos(R"({ type = "tillotson", A = 18e9, B = 18e9, a = 0.5, b = 1.3, alpha = 5, )"
                     R"(beta = 5, e0 = 16e6, e_iv = 3.5e6, e_cv = 18e6 })");
   const auto& p = c.materials[0].eos;
-  EXPECT_EQ(p.type, config::EosType::tillotson);
-  EXPECT_EQ(p.tillotson.A, 18e9);
-  EXPECT_EQ(p.tillotson.e_cv, 18e6);
+  ASSERT_TRUE(std::holds_alternative<TillotsonParameters>(p.model));
+  EXPECT_EQ(std::get<TillotsonParameters>(p.model).A, 18e9);
+  EXPECT_EQ(std::get<TillotsonParameters>(p.model).e_cv, 18e6);
   const auto eos = material::make_equation_of_state(p);
   EXPECT_EQ(eos->evaluate(8930.0, 0.0).p, 0.0);
   EXPECT_LT(rel(eos->evaluate(8930.0, 0.0).cs, std::sqrt(18e9 / 8930.0)), 1e-14);

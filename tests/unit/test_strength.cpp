@@ -17,8 +17,8 @@ using T = material::SymmetricTensor;
 
 namespace {
 
-config::JohnsonCookParameters ofhc_copper() {
-  config::JohnsonCookParameters p; // Johnson & Cook (1983), OFHC copper
+material::JohnsonCookParameters ofhc_copper() {
+  material::JohnsonCookParameters p; // Johnson & Cook (1983), OFHC copper
   p.A = 90e6;
   p.B = 292e6;
   p.n = 0.31;

@@ -8,9 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "shard/material/eos/eos_models.hpp"
+#include "shard/material/strength/strength_models.hpp"
+
 namespace shard::config {
 
 using Vec3 = std::array<double, 3>; // unused trailing components are zero
+using material::EosParameters;
+using material::StrengthParameters;
 
 // two_d_cylindrical: axisymmetric, coordinates (r, z) with r >= 0 the distance from the axis.
 enum class Geometry { one_d, two_d, two_d_cylindrical, three_d };
@@ -18,8 +23,6 @@ enum class KernelType { cubic_spline, wendland_c2, wendland_c4 };
 enum class DensityMethod { summation, continuity };
 enum class Lattice { cubic, hcp };
 enum class ShapeType { segment, rectangle, disk, annulus, box, sphere, cylinder, plate };
-enum class EosType { ideal_gas, mie_gruneisen, us_up, tillotson, afc };
-enum class StrengthType { hydrodynamic, elastic, elastic_plastic, johnson_cook, afc };
 enum class BoundaryType { reflecting, periodic, wall, clamped };
 enum class DamageType { none, grady_kipp, cagnoux_glenn, johnson_cook };
 enum class FlawSeeding { sphsf, benz_asphaug };
@@ -90,96 +93,6 @@ struct OutputSection {
 struct ParallelSection {
   // Repartition when the work of the most loaded rank exceeds the mean by this fraction.
   double rebalance_threshold = 0.1;
-};
-
-// Steinberg's Mie-Grueneisen form (deck type "mie-gruneisen").
-struct MieGruneisenParameters {
-  double c0 = 0.0;     // m/s, bulk sound speed, > 0
-  double s1 = 0.0;     // Us-up slope coefficients, s1 >= 0
-  double s2 = 0.0;     //
-  double s3 = 0.0;     //
-  double gamma0 = 0.0; // Grueneisen coefficient at rho0, >= 0
-  double a = 0.0;      // first-order volume correction to gamma0, >= 0
-};
-
-// Linear Us = c0 + s up, Hugoniot-referenced with Gamma rho = Gamma0 rho0 (deck type "us-up").
-struct UsUpParameters {
-  double c0 = 0.0;     // m/s, > 0
-  double s = 0.0;      // >= 0
-  double gamma0 = 0.0; // >= 0
-};
-
-// Tillotson (1962) rock EOS (deck type "tillotson").
-struct TillotsonParameters {
-  double A = 0.0;     // Pa, > 0
-  double B = 0.0;     // Pa, >= 0
-  double a = 0.0;     // >= 0
-  double b = 0.0;     // >= 0
-  double alpha = 0.0; // >= 0
-  double beta = 0.0;  // >= 0
-  double e0 = 0.0;    // J/kg, > 0
-  double e_iv = 0.0;  // J/kg, energy of incipient vaporisation, > 0
-  double e_cv = 0.0;  // J/kg, energy of complete vaporisation, > e_iv
-};
-
-// The pressure-volume law of the Advanced Fundamental Concrete model (deck type "afc"; seed 002,
-// section 2.1): elastic to (p_crush, mu_crush), crushing on a cubic to mu_lock, then locked;
-// mu = rho / rho0 - 1, pressure positive in compression.
-struct AfcEosParameters {
-  double p_crush = 0.0;  // Pa, > 0
-  double mu_crush = 0.0; // > 0
-  double mu_lock = 0.0;  // > mu_crush
-  double K1 = 0.0;       // Pa, P = K1 mu + K2 mu^2 + K3 mu^3 in the crushing zone
-  double K2 = 0.0;       // Pa
-  double K3 = 0.0;       // Pa
-  double k_lock = 0.0;   // Pa, >= p_crush / mu_crush (required)
-  double t_max = 0.0;    // Pa, the largest tensile pressure, > 0
-};
-
-struct EosParameters {
-  EosType type = EosType::ideal_gas;
-  double gamma = 1.4; // ideal gas: ratio of specific heats, > 1
-  double rho0 = 0.0;  // kg/m^3, reference density: the material's `density`
-  // Pa, tension cut-off p = max(p, p_min) of the solid equations of state; -inf: none.
-  double p_min = -std::numeric_limits<double>::infinity();
-  MieGruneisenParameters mie_gruneisen;
-  UsUpParameters us_up;
-  TillotsonParameters tillotson;
-  AfcEosParameters afc;
-};
-
-// Johnson & Cook (1983) flow stress (deck strength type "johnson-cook").
-struct JohnsonCookParameters {
-  double A = 0.0;                     // Pa, yield stress at zero plastic strain, > 0
-  double B = 0.0;                     // Pa, hardening modulus, >= 0
-  double n = 0.0;                     // hardening exponent, >= 0
-  double C = 0.0;                     // strain-rate coefficient, >= 0
-  double m = 1.0;                     // thermal-softening exponent, > 0
-  double reference_strain_rate = 1.0; // 1/s, > 0
-  double room_temperature = 294.0;    // K, also the temperature at u = 0, > 0
-  double melt_temperature = 0.0;      // K, > room_temperature
-  double specific_heat = 0.0;         // J/(kg K), > 0
-};
-
-// The AFC strength surface (deck strength type "afc"; seed 002, eqs. 5, 6 and 9).
-struct AfcStrengthParameters {
-  double C1 = 0.0, C2 = 0.0;    // Pa
-  double C3 = 0.0, C11 = 0.0;   // Huh-Kang rate coefficients
-  double C4 = 0.0;              // pressure slope of the compression surface
-  double An = 0.0;              // 1/Pa
-  double p_lock = 0.0;          // Pa, the surface is flat beyond this pressure (Shard's reading)
-  double extension_ratio = 1.0; // psi of Willam-Warnke, 0.5 <= psi <= 1
-  double D1 = 0.0;              // 1/Pa, damage constant of eq. 9
-  AfcEosParameters eos;         // the material's AFC equation of state (t_max, mu_lock, ...)
-  double rho0 = 0.0;            // kg/m^3
-};
-
-struct StrengthParameters {
-  StrengthType type = StrengthType::hydrodynamic;
-  double shear_modulus = 0.0;                                    // Pa, > 0 unless hydrodynamic
-  double yield_stress = std::numeric_limits<double>::infinity(); // Pa, elastic-plastic
-  JohnsonCookParameters johnson_cook;
-  AfcStrengthParameters afc;
 };
 
 // Monaghan (2000) / Gray, Monaghan & Swift (2001) artificial stress against the tensile

@@ -2,8 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 namespace shard::material {
+
+namespace {
+
+// The Johnson-Cook strength constants whose temperatures scale T* (the defaults, unused, for
+// other strength models).
+JohnsonCookParameters thermal_constants(const StrengthParameters& strength) {
+  const auto* jc = std::get_if<JohnsonCookParameters>(&strength.model);
+  return jc ? *jc : JohnsonCookParameters{};
+}
+
+} // namespace
 
 double johnson_cook_failure_strain(const config::JohnsonCookFailureParameters& p,
                                    double triaxiality, double strain_rate, double t_star) {
@@ -14,9 +26,9 @@ double johnson_cook_failure_strain(const config::JohnsonCookFailureParameters& p
 
 JohnsonCookFailure::JohnsonCookFailure(const config::JohnsonCookFailureParameters& p,
                                        const config::StrengthParameters& strength)
-    : p_(p), thermal_(strength.type == config::StrengthType::johnson_cook),
-      room_temperature_(strength.johnson_cook.room_temperature),
-      melt_temperature_(strength.johnson_cook.melt_temperature) {}
+    : p_(p), thermal_(std::holds_alternative<JohnsonCookParameters>(strength.model)),
+      room_temperature_(thermal_constants(strength).room_temperature),
+      melt_temperature_(thermal_constants(strength).melt_temperature) {}
 
 double JohnsonCookFailure::advance(core::ParticleStore& s, std::size_t i,
                                    const DamageStep& step) const {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
-AfcPressure::AfcPressure(double rho0, const config::AfcEosParameters& p)
+AfcPressure::AfcPressure(double rho0, const AfcEosParameters& p)
     : rho0_(rho0), p_(p), k_elastic_(p.p_crush / p.mu_crush), k_lock_(p.k_lock),
       p_lock_(std::max(p.p_crush, cubic(p.mu_lock))) {}
 
@@ -53,6 +55,24 @@ EosState AfcPressure::evaluate_compacted(double rho, double /*u*/, double mu_max
   const double mu = rho / rho0_ - 1.0;
   const double m = std::max(mu_max, 0.0);
   return {pressure(mu, m), std::sqrt(unloading_modulus(m) / rho0_)};
+}
+
+AfcPressure::Parameters AfcPressure::read(const config::detail::TableReader& eos) {
+  using config::detail::at_least;
+  using config::detail::greater_than;
+  Parameters a;
+  a.p_crush = eos.required_number("p_crush", greater_than(0.0));
+  a.mu_crush = eos.required_number("mu_crush", greater_than(0.0));
+  a.mu_lock = eos.required_number("mu_lock", greater_than(a.mu_crush));
+  a.K1 = eos.required_number("K1");
+  a.K2 = eos.required_number("K2");
+  a.K3 = eos.required_number("K3");
+  a.t_max = eos.required_number("t_max", greater_than(0.0));
+  // The locked (fully compacted) material is the solid without its pores: it cannot be softer
+  // than the porous elastic concrete, Ke = p_crush / mu_crush.
+  const double k_elastic = a.p_crush / a.mu_crush;
+  a.k_lock = eos.required_number("k_lock", at_least(k_elastic));
+  return a;
 }
 
 } // namespace shard::material

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
-IdealGas::IdealGas(double gamma) : gamma_(gamma) {
-  if (!(gamma > 1.0))
+IdealGas::IdealGas(const IdealGasParameters& p) : gamma_(p.gamma) {
+  if (!(gamma_ > 1.0))
     throw std::invalid_argument("ideal gas: gamma must exceed 1");
 }
 
@@ -15,6 +17,12 @@ EosState IdealGas::evaluate(double rho, double u) const {
   // A vanishing internal energy gives a vanishing sound speed; keep it non-negative.
   const double cs = std::sqrt(std::max(0.0, gamma_ * (gamma_ - 1.0) * u));
   return {p, cs};
+}
+
+IdealGas::Parameters IdealGas::read(const config::detail::TableReader& eos) {
+  Parameters p;
+  p.gamma = eos.number_or("gamma", p.gamma, config::detail::greater_than(1.0));
+  return p;
 }
 
 } // namespace shard::material

@@ -2,12 +2,14 @@
 
 #include <stdexcept>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
 // The sound speed is floored at this fraction of c0 (see AnalyticEquationOfState).
 constexpr double cs_floor_fraction = 1e-3;
 
-MieGruneisen::MieGruneisen(double rho0, const config::MieGruneisenParameters& params, double p_min)
+MieGruneisen::MieGruneisen(double rho0, const MieGruneisenParameters& params, double p_min)
     : AnalyticEquationOfState(p_min, cs_floor_fraction * params.c0), rho0_(rho0), m_(params) {
   if (!(rho0 > 0.0 && params.c0 > 0.0))
     throw std::invalid_argument("mie-gruneisen: rho0 and c0 must be positive");
@@ -37,6 +39,19 @@ PressureDerivatives MieGruneisen::pressure(double rho, double u) const {
   const double cold = k * n / (d * d);
   const double dcold_dmu = k * (dn * d - 2.0 * n * dd) / (d * d * d);
   return {cold + thermal, dcold_dmu / rho0_ + dthermal_drho, gamma * rho0_};
+}
+
+MieGruneisen::Parameters MieGruneisen::read(const config::detail::TableReader& eos) {
+  using config::detail::at_least;
+  using config::detail::greater_than;
+  Parameters m;
+  m.c0 = eos.required_number("c0", greater_than(0.0));
+  m.s1 = eos.required_number("s1", at_least(0.0));
+  m.s2 = eos.number_or("s2", m.s2);
+  m.s3 = eos.number_or("s3", m.s3);
+  m.gamma0 = eos.required_number("gamma0", at_least(0.0));
+  m.a = eos.number_or("a", m.a, at_least(0.0));
+  return m;
 }
 
 } // namespace shard::material

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
 // The sound speed is floored at this fraction of sqrt(A/rho0) (see AnalyticEquationOfState).
 constexpr double cs_floor_fraction = 1e-3;
 
-Tillotson::Tillotson(double rho0, const config::TillotsonParameters& params, double p_min)
+Tillotson::Tillotson(double rho0, const TillotsonParameters& params, double p_min)
     : AnalyticEquationOfState(p_min, rho0 > 0.0 && params.A > 0.0
                                          ? cs_floor_fraction * std::sqrt(params.A / rho0)
                                          : 0.0),
@@ -67,6 +69,27 @@ PressureDerivatives Tillotson::pressure(double rho, double u) const {
   const double wc = (m_.e_cv - u) / span;
   return {we * e.p + wc * c.p, we * e.dp_drho + wc * c.dp_drho,
           we * e.dp_du + wc * c.dp_du + (e.p - c.p) / span};
+}
+
+Tillotson::Parameters Tillotson::read(const config::detail::TableReader& eos) {
+  using config::detail::at_least;
+  using config::detail::greater_than;
+  Parameters m;
+  m.A = eos.required_number("A", greater_than(0.0));
+  m.B = eos.required_number("B", at_least(0.0));
+  m.a = eos.required_number("a", at_least(0.0));
+  m.b = eos.required_number("b", at_least(0.0));
+  m.alpha = eos.required_number("alpha", at_least(0.0));
+  m.beta = eos.required_number("beta", at_least(0.0));
+  m.e0 = eos.required_number("e0", greater_than(0.0));
+  m.e_iv = eos.required_number("e_iv", greater_than(0.0));
+  m.e_cv = eos.required_number("e_cv", greater_than(0.0));
+  if (!(m.e_cv > m.e_iv)) {
+    eos.fail(*eos.find("e_cv"), eos.key_in("e_cv") +
+                                    " must exceed e_iv = " + config::detail::format_number(m.e_iv) +
+                                    ", got " + config::detail::format_number(m.e_cv));
+  }
+  return m;
 }
 
 } // namespace shard::material

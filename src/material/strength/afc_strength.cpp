@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
 double willam_warnke(double theta, double psi) {
@@ -23,7 +25,7 @@ double lode_cos_3theta(const SymmetricTensor& S) {
   return std::clamp(1.5 * std::sqrt(3.0) * J3 / std::pow(J2, 1.5), -1.0, 1.0);
 }
 
-AfcStrength::AfcStrength(double shear_modulus, const config::AfcStrengthParameters& p)
+AfcStrength::AfcStrength(double shear_modulus, const AfcStrengthParameters& p)
     : StrengthModel(shear_modulus), p_(p), pressure_(p.rho0, p.eos) {}
 
 double AfcStrength::flow_stress(const StrengthState& state) const {
@@ -56,6 +58,24 @@ void AfcStrength::commit_history(StrengthHistory history, const StrengthState& s
   const double I1 = -state.pressure;
   const double dD = dep / std::max(-I1 * p_.D1, 0.01) + dmu_p / (1.5 * p_.eos.mu_lock);
   history.damage = std::min(1.0, history.damage + dD);
+}
+
+AfcStrength::Parameters AfcStrength::read(const config::detail::TableReader& t) {
+  using config::detail::greater_than;
+  using config::detail::interval;
+  constexpr auto closed_end = config::detail::Range::End::closed;
+  Parameters a;
+  a.C1 = t.required_number("C1", greater_than(0.0));
+  a.C2 = t.required_number("C2", interval(0.0, closed_end, a.C1, closed_end));
+  a.C3 = t.required_number("C3");
+  a.C4 = t.required_number("C4", config::detail::at_least(0.0));
+  a.C11 = t.required_number("C11");
+  a.An = t.required_number("An", greater_than(0.0));
+  a.p_lock = t.required_number("p_lock", greater_than(0.0));
+  a.extension_ratio =
+      t.number_or("extension_ratio", a.extension_ratio, interval(0.5, closed_end, 1.0, closed_end));
+  a.D1 = t.required_number("D1", greater_than(0.0));
+  return a;
 }
 
 } // namespace shard::material

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
 double JohnsonCookStrength::flow_stress(const StrengthState& state) const {
@@ -20,6 +22,29 @@ double JohnsonCookStrength::flow_stress(const StrengthState& state) const {
 
 double JohnsonCookStrength::temperature(double u_thermal) const {
   return p_.room_temperature + u_thermal / p_.specific_heat;
+}
+
+JohnsonCookStrength::Parameters JohnsonCookStrength::read(const config::detail::TableReader& t) {
+  using config::detail::at_least;
+  using config::detail::greater_than;
+  Parameters jc;
+  jc.A = t.required_number("A", greater_than(0.0));
+  jc.B = t.required_number("B", at_least(0.0));
+  jc.n = t.required_number("n", at_least(0.0));
+  jc.C = t.required_number("C", at_least(0.0));
+  jc.m = t.required_number("m", greater_than(0.0));
+  jc.reference_strain_rate =
+      t.number_or("reference_strain_rate", jc.reference_strain_rate, greater_than(0.0));
+  jc.room_temperature = t.number_or("room_temperature", jc.room_temperature, greater_than(0.0));
+  jc.melt_temperature = t.required_number("melt_temperature", greater_than(0.0));
+  if (!(jc.melt_temperature > jc.room_temperature)) {
+    t.fail(*t.find("melt_temperature"),
+           t.key_in("melt_temperature") + " must exceed room_temperature = " +
+               config::detail::format_number(jc.room_temperature) + ", got " +
+               config::detail::format_number(jc.melt_temperature));
+  }
+  jc.specific_heat = t.required_number("specific_heat", greater_than(0.0));
+  return jc;
 }
 
 } // namespace shard::material

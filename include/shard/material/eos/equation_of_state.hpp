@@ -1,9 +1,8 @@
 #pragma once
 // An equation of state: pressure and sound speed of one particle from its density and specific
-// internal energy. Point-wise, no particle loops; models are chosen by the deck's `type` string.
+// internal energy. Point-wise, no particle loops; the models a deck can choose are listed in
+// eos_models.hpp.
 #include <memory>
-
-#include "shard/config/config.hpp"
 
 namespace shard::material {
 
@@ -49,7 +48,5 @@ private:
   double p_min_;
   double cs_floor_;
 };
-
-std::unique_ptr<EquationOfState> make_equation_of_state(const config::EosParameters& params);
 
 } // namespace shard::material

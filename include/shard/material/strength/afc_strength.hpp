@@ -11,10 +11,33 @@
 // stress sqrt(3 J2) (q of the triaxial tests, eqs. 7-8); the deviator returns radially onto it.
 //   damage (eq. 9):  D += Delta eps_p / max(-I1 D1, 0.01) + Delta mu_p / (1.5 mu_lock), D <= 1,
 // with mu_p the volumetric strain the crushing leaves (AfcPressure::plastic_volumetric_strain).
+#include <array>
+#include <memory>
+#include <string_view>
+
 #include "shard/material/eos/afc_pressure.hpp"
 #include "shard/material/strength/strength_model.hpp"
 
+namespace shard::config::detail {
+class TableReader;
+}
+
 namespace shard::material {
+
+// Deck strength type "afc" (seed 002, eqs. 5, 6 and 9).
+struct AfcStrengthParameters {
+  double C1 = 0.0, C2 = 0.0;    // Pa
+  double C3 = 0.0, C11 = 0.0;   // Huh-Kang rate coefficients
+  double C4 = 0.0;              // pressure slope of the compression surface
+  double An = 0.0;              // 1/Pa
+  double p_lock = 0.0;          // Pa, the surface is flat beyond this pressure (Shard's reading)
+  double extension_ratio = 1.0; // psi of Willam-Warnke, 0.5 <= psi <= 1
+  double D1 = 0.0;              // 1/Pa, damage constant of eq. 9
+  // The material's AFC equation of state (t_max, mu_lock, ...) and density, which the deck
+  // loader copies here from [material.eos] and `density`.
+  AfcEosParameters eos;
+  double rho0 = 0.0; // kg/m^3
+};
 
 // Willam & Warnke (1975) elliptic Lode factor for the Lode angle theta in [0, pi/3] (0 on the
 // extension meridian) and psi in [1/2, 1]:
@@ -28,7 +51,18 @@ double lode_cos_3theta(const SymmetricTensor& S);
 
 class AfcStrength final : public StrengthModel {
 public:
-  AfcStrength(double shear_modulus, const config::AfcStrengthParameters& p);
+  // The model's entry in the registry (strength_models.hpp) and its deck schema.
+  using Parameters = AfcStrengthParameters;
+  static constexpr std::string_view deck_type = "afc";
+  static constexpr std::array<std::string_view, 11> deck_keys{
+      "type",   "shear_modulus",   "C1", "C2", "C3", "C4", "C11", "An",
+      "p_lock", "extension_ratio", "D1"};
+  static Parameters read(const config::detail::TableReader& strength);
+  static std::unique_ptr<StrengthModel> make(double shear_modulus, const Parameters& p) {
+    return std::make_unique<AfcStrength>(shear_modulus, p);
+  }
+
+  AfcStrength(double shear_modulus, const AfcStrengthParameters& p);
   // The surface of eqs. 5-6 including its damage dependence.
   double flow_stress(const StrengthState& state) const override;
   double yield_stress(const StrengthState& state) const override { return flow_stress(state); }
@@ -39,7 +73,7 @@ public:
                       double dep) const override;
 
 private:
-  config::AfcStrengthParameters p_;
+  AfcStrengthParameters p_;
   AfcPressure pressure_;
 };
 

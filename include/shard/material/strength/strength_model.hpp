@@ -3,7 +3,6 @@
 // state. Point-wise, no particle loops; chosen by the deck's [material.strength] `type`.
 #include <memory>
 
-#include "shard/config/config.hpp"
 #include "shard/material/strength/symmetric_tensor.hpp"
 
 namespace shard::material {
@@ -71,6 +70,4 @@ double radial_return(SymmetricTensor& S, double yield_stress, double shear_modul
 double equivalent_strain_rate(const SymmetricTensor& strain_rate);
 
 // nullptr for a hydrodynamic material.
-std::unique_ptr<StrengthModel> make_strength_model(const config::StrengthParameters& params);
-
 } // namespace shard::material

@@ -2,7 +2,7 @@
 // Typed, checked access to one TOML table of a deck. Every accessor either returns a value that
 // has the right type and lies in the stated range, or throws a DeckError that points at the
 // offending key or value (or, for a missing key, at the header of the table that lacks it).
-// Private to the deck loader.
+// Used by the deck loader and by each model, which reads its own table (its deck schema).
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
