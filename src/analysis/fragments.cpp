@@ -11,31 +11,17 @@
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
-#include <type_traits>
 #include <utility>
 
 #include <Eigen/Dense>
+
+#include "shard/parallel/collectives.hpp"
+#include "shard/parallel/point_halo.hpp"
 
 namespace shard::analysis {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-
-int checked_int(std::size_t n) {
-  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw std::length_error("find_fragments: message too large for one MPI call");
-  }
-  return static_cast<int>(n);
-}
-
-template <class T> MPI_Datatype mpi_type() {
-  static_assert(std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>);
-  if constexpr (std::is_same_v<T, double>) {
-    return MPI_DOUBLE;
-  } else {
-    return MPI_INT64_T;
-  }
-}
 
 bool consistent(const FragmentInput& in) {
   if (in.dim < 1 || in.dim > 3) {
@@ -51,9 +37,8 @@ bool consistent(const FragmentInput& in) {
 // Every rank throws if the input of any rank is malformed or the ranks disagree on dim.
 void check_input(const FragmentInput& in, MPI_Comm comm) {
   const int bad = consistent(in) ? 0 : 1;
-  const int mine[3] = {bad, in.dim, -in.dim};
-  int all[3] = {0, 0, 0};
-  MPI_Allreduce(mine, all, 3, MPI_INT, MPI_MAX, comm);
+  int all[3] = {bad, in.dim, -in.dim};
+  parallel::max_in_place(comm, all, 3);
   if (all[0] != 0 || all[1] != -all[2]) {
     throw std::invalid_argument(bad != 0 ? "find_fragments: dim must be 1, 2 or 3 and every field "
                                            "must match id in size"
@@ -89,91 +74,6 @@ Box bounding_box(const Points& p) {
     }
   }
   return box;
-}
-
-double distance2(const Box& box, const double* x, std::size_t dim) {
-  double d2 = 0.0;
-  for (std::size_t d = 0; d < dim; ++d) {
-    const double gap = std::max({box.lo[d] - x[d], 0.0, x[d] - box.hi[d]});
-    d2 += gap * gap;
-  }
-  return d2;
-}
-
-// Which of this rank's points are copied to which rank, and the point counts both ways.
-struct Halo {
-  std::vector<std::size_t> send; // local point indices, grouped by destination rank
-  std::vector<int> send_counts, send_displs, recv_counts, recv_displs;
-};
-
-// A point is copied to every other rank whose box (of its intact particles) lies within `reach`,
-// the longest possible bond, so each bonded pair of points is seen on both owners' ranks.
-Halo plan_halo(MPI_Comm comm, const Points& local, double reach) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  const auto P = static_cast<std::size_t>(size);
-  const Box mine = bounding_box(local);
-  std::vector<double> corners(6 * P);
-  std::array<double, 6> packed{};
-  std::copy(mine.lo.begin(), mine.lo.end(), packed.begin());
-  std::copy(mine.hi.begin(), mine.hi.end(), packed.begin() + 3);
-  MPI_Allgather(packed.data(), 6, MPI_DOUBLE, corners.data(), 6, MPI_DOUBLE, comm);
-
-  Halo halo;
-  halo.send_counts.assign(P, 0);
-  halo.send_displs.assign(P, 0);
-  halo.recv_counts.assign(P, 0);
-  halo.recv_displs.assign(P, 0);
-  for (std::size_t r = 0; r < P; ++r) {
-    Box box;
-    std::copy_n(&corners[6 * r], 3, box.lo.begin());
-    std::copy_n(&corners[6 * r + 3], 3, box.hi.begin());
-    halo.send_displs[r] = checked_int(halo.send.size());
-    if (static_cast<int>(r) != rank && !box.empty()) {
-      for (std::size_t i = 0; i < local.size(); ++i) {
-        if (distance2(box, local.x(i), local.dim) <= reach * reach) {
-          halo.send.push_back(i);
-        }
-      }
-    }
-    halo.send_counts[r] = checked_int(halo.send.size()) - halo.send_displs[r];
-  }
-  MPI_Alltoall(halo.send_counts.data(), 1, MPI_INT, halo.recv_counts.data(), 1, MPI_INT, comm);
-  for (std::size_t r = 1; r < P; ++r) {
-    halo.recv_displs[r] = halo.recv_displs[r - 1] + halo.recv_counts[r - 1];
-  }
-  return halo;
-}
-
-// Sends `components` values per point of the halo's send list (values indexed by local point)
-// and returns the values received, in rank order.
-template <class T>
-std::vector<T> exchange(MPI_Comm comm, const Halo& halo, const std::vector<T>& values,
-                        std::size_t components) {
-  std::vector<T> out;
-  out.reserve(halo.send.size() * components);
-  for (const std::size_t i : halo.send) {
-    const auto first = values.begin() + static_cast<std::ptrdiff_t>(i * components);
-    out.insert(out.end(), first, first + static_cast<std::ptrdiff_t>(components));
-  }
-  const int c = checked_int(components);
-  auto scaled = [c](std::vector<int> counts) {
-    for (int& n : counts) {
-      n *= c;
-    }
-    return counts;
-  };
-  const std::vector<int> sc = scaled(halo.send_counts), sd = scaled(halo.send_displs);
-  const std::vector<int> rc = scaled(halo.recv_counts), rd = scaled(halo.recv_displs);
-  const std::size_t received =
-      halo.recv_counts.empty()
-          ? 0
-          : static_cast<std::size_t>(halo.recv_displs.back() + halo.recv_counts.back());
-  std::vector<T> in(received * components);
-  MPI_Alltoallv(out.data(), sc.data(), sd.data(), mpi_type<T>(), in.data(), rc.data(), rd.data(),
-                mpi_type<T>(), comm);
-  return in;
 }
 
 class DisjointSets {
@@ -302,7 +202,7 @@ void link_bonded(const Points& p, double link_factor, double reach, DisjointSets
 // ranks, and this repeats until no copy's label falls anywhere. Labels are member ids and only
 // fall, so the loop ends; at the end the two ends of every bond agree on both ranks.
 std::vector<std::int64_t> global_labels(MPI_Comm comm, const Points& p, std::size_t n_local,
-                                        const Halo& halo, DisjointSets& sets) {
+                                        const parallel::PointHalo& halo, DisjointSets& sets) {
   std::vector<std::size_t> root(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     root[i] = sets.find(i);
@@ -317,17 +217,15 @@ std::vector<std::int64_t> global_labels(MPI_Comm comm, const Points& p, std::siz
     for (std::size_t i = 0; i < p.size(); ++i) {
       label[i] = smallest[root[i]];
     }
-    const std::vector<std::int64_t> fresh = exchange(comm, halo, label, 1);
-    int fell = 0;
+    const std::vector<std::int64_t> fresh = halo.exchange(label, 1);
+    bool fell = false;
     for (std::size_t k = 0; k < fresh.size(); ++k) {
       if (fresh[k] < label[n_local + k]) {
         label[n_local + k] = fresh[k];
-        fell = 1;
+        fell = true;
       }
     }
-    int any_fell = 0;
-    MPI_Allreduce(&fell, &any_fell, 1, MPI_INT, MPI_LOR, comm);
-    if (any_fell == 0) {
+    if (!parallel::any(comm, fell)) {
       return label;
     }
   }
@@ -431,33 +329,6 @@ std::vector<Sums> unpack(const std::vector<std::int64_t>& ints, const std::vecto
     sums.push_back(std::move(s));
   }
   return sums;
-}
-
-// Every rank's values, concatenated in rank order, on rank 0 (empty elsewhere).
-template <class T> std::vector<T> gather_to_root(MPI_Comm comm, const std::vector<T>& mine) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  const int count = checked_int(mine.size());
-  std::vector<int> counts(rank == 0 ? static_cast<std::size_t>(size) : 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  std::vector<int> displs(counts.size(), 0);
-  std::size_t total = 0;
-  for (std::size_t r = 0; r < counts.size(); ++r) {
-    displs[r] = checked_int(total);
-    total += static_cast<std::size_t>(counts[r]);
-  }
-  std::vector<T> all(total);
-  MPI_Gatherv(mine.data(), count, mpi_type<T>(), all.data(), counts.data(), displs.data(),
-              mpi_type<T>(), 0, comm);
-  return all;
-}
-
-template <class T> void broadcast_from_root(MPI_Comm comm, std::vector<T>& values) {
-  std::int64_t count = static_cast<std::int64_t>(values.size());
-  MPI_Bcast(&count, 1, MPI_INT64_T, 0, comm);
-  values.resize(static_cast<std::size_t>(count));
-  MPI_Bcast(values.data(), checked_int(values.size()), mpi_type<T>(), 0, comm);
 }
 
 // Merges the partial sums of all ranks (listed in rank order) into one per label, sorted by
@@ -578,14 +449,14 @@ std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOpti
       reach = std::max(reach, options.link_factor * in.h[i]);
     }
   }
-  MPI_Allreduce(MPI_IN_PLACE, &reach, 1, MPI_DOUBLE, MPI_MAX, comm);
+  reach = parallel::max(comm, reach);
 
   // Copies of the other ranks' points within reach of this rank's.
   const std::size_t n_local = points.size();
-  const Halo halo = plan_halo(comm, points, reach);
-  const std::vector<std::int64_t> copy_ids = exchange(comm, halo, points.id, 1);
-  const std::vector<double> copy_xh = exchange(comm, halo, points.xh, D + 1);
-  const std::vector<std::int64_t> copy_groups = exchange(comm, halo, points.group, 1);
+  const parallel::PointHalo halo(comm, points.xh, D + 1, D, reach);
+  const std::vector<std::int64_t> copy_ids = halo.exchange(points.id, 1);
+  const std::vector<double> copy_xh = halo.exchange(points.xh, D + 1);
+  const std::vector<std::int64_t> copy_groups = halo.exchange(points.group, 1);
   points.id.insert(points.id.end(), copy_ids.begin(), copy_ids.end());
   points.group.insert(points.group.end(), copy_groups.begin(), copy_groups.end());
   points.xh.insert(points.xh.end(), copy_xh.begin(), copy_xh.end());
@@ -603,19 +474,17 @@ std::vector<Fragment> find_fragments(const FragmentInput& in, const FragmentOpti
   std::vector<std::int64_t> ints;
   std::vector<double> reals;
   pack(local_sums(in, label), ints, reals);
-  ints = gather_to_root(comm, ints);
-  reals = gather_to_root(comm, reals);
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  if (rank == 0) {
+  ints = parallel::gather_to_root(comm, ints);
+  reals = parallel::gather_to_root(comm, reals);
+  if (parallel::rank(comm) == 0) {
     std::vector<std::int64_t> merged_ints;
     std::vector<double> merged_reals;
     pack(merge(unpack(ints, reals)), merged_ints, merged_reals);
     ints = std::move(merged_ints);
     reals = std::move(merged_reals);
   }
-  broadcast_from_root(comm, ints);
-  broadcast_from_root(comm, reals);
+  parallel::broadcast(comm, ints);
+  parallel::broadcast(comm, reals);
 
   const std::vector<Sums> table = unpack(ints, reals);
   std::vector<Fragment> fragments;

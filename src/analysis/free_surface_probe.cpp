@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shard/config/deck.hpp"
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::analysis {
 
@@ -118,8 +119,7 @@ ProbeSample measure_probe(const ProbeSet& set, const config::Vec3& direction,
     slots[width * k + 2] = xn;
     slots[width * k + 3] = s.cs[i];
   }
-  MPI_Allreduce(MPI_IN_PLACE, slots.data(), static_cast<int>(slots.size()), MPI_DOUBLE, MPI_SUM,
-                comm);
+  parallel::sum_in_place(comm, slots.data(), parallel::checked_count(slots.size()));
   double mass = 0.0, mv = 0.0, mx = 0.0, mc = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double m = slots[width * k];

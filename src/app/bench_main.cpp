@@ -2,13 +2,14 @@
 // second per core. Two cases: the 3D Sedov blast (ideal gas) on an n^3 lattice, and a 3D
 // elastic-plastic impact (a Johnson-Cook copper block hitting a rigid wall at 200 m/s, with
 // continuity density); both write a dump at the first and the last step.
-#include <mpi.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "shard/app/simulation.hpp"
 #include "shard/config/deck.hpp"
+#include "shard/parallel/collectives.hpp"
+#include "shard/parallel/mpi_environment.hpp"
 
 namespace {
 
@@ -89,10 +90,8 @@ normal = [0.0, 0.0, 1.0]
 } // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const shard::parallel::MpiEnvironment mpi(argc, argv);
+  const int rank = shard::parallel::rank(mpi.world()), size = shard::parallel::size(mpi.world());
   CLI::App app{"shard-bench: phase timings of a fixed 3D problem", "shard-bench"};
   int n = 50, steps = 20;
   double eta = 0.0;
@@ -109,9 +108,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    MPI_Finalize();
-    return code;
+    return app.exit(e);
   }
   int code = 0;
   try {
@@ -124,14 +121,13 @@ int main(int argc, char** argv) {
     shard::app::RunOptions opt;
     opt.progress = false;
     opt.force = true;
-    shard::app::Simulation sim(std::move(cfg), MPI_COMM_WORLD, opt);
+    shard::app::Simulation sim(std::move(cfg), mpi.world(), opt);
     const auto s = sim.run();
     double local[2] = {static_cast<double>(sim.store().n_real()), 0.0};
     for (std::size_t i = 0; i < sim.store().n_real(); ++i)
       local[1] += sim.store().neighbours[i];
-    double global[2] = {0.0, 0.0};
-    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    const double np = global[0], nb = global[1];
+    shard::parallel::sum_in_place(mpi.world(), local, 2);
+    const double np = local[0], nb = local[1];
     if (rank == 0) {
       const auto& p = s.phases;
       std::printf("shard-bench: 3D %s %d^3 = %.0f particles, %lld steps, %d rank(s), %s, "
@@ -160,6 +156,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "shard-bench: %s\n", e.what());
     code = 1;
   }
-  MPI_Finalize();
   return code;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "shard/config/deck.hpp"
+#include "shard/parallel/collectives.hpp"
 #include "shard/setup/problem_setup.hpp"
 #include "shard/version.hpp"
 
@@ -61,8 +62,7 @@ void write_checkpoint(MPI_Comm comm, const std::string& path, const config::Conf
   for (const auto& f : store.fields())
     fields.push_back({f.name, f.components, f.unit, f.data->data()});
   const std::vector<io::IntFieldView> ints{{"material", store.material.data()}};
-  std::int64_t n_local = static_cast<std::int64_t>(store.n_real()), n_global = 0;
-  MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, comm);
+  const std::int64_t n_global = parallel::sum(comm, static_cast<std::int64_t>(store.n_real()));
   io::write_dump(comm, path, header, n_global,
                  std::span<const std::int64_t>(store.id.data(), store.n_real()), fields, ints);
 }

@@ -1,6 +1,4 @@
 // shard: run an SPH deck, `mpirun -n N shard deck.toml`.
-#include <mpi.h>
-
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
@@ -11,6 +9,8 @@
 #include "shard/app/simulation.hpp"
 #include "shard/config/deck.hpp"
 #include "shard/integrate/state_check.hpp"
+#include "shard/parallel/collectives.hpp"
+#include "shard/parallel/mpi_environment.hpp"
 #include "shard/version.hpp"
 
 namespace {
@@ -146,9 +146,8 @@ int run(int argc, char** argv, int rank) {
 } // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const shard::parallel::MpiEnvironment mpi(argc, argv);
+  const int rank = shard::parallel::rank(mpi.world());
   int code = 1;
   try {
     code = run(argc, argv, rank);
@@ -156,12 +155,7 @@ int main(int argc, char** argv) {
     std::cerr << "shard: error: " << e.what() << "\n";
     code = 1;
   }
-  if (code != 0 && code != 1) {
-    MPI_Finalize();
-    return code;
-  }
   if (code == 1)
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  MPI_Finalize();
-  return 0;
+    mpi.abort(1);
+  return code;
 }

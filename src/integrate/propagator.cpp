@@ -1,7 +1,5 @@
 #include "shard/integrate/propagator.hpp"
 
-#include <mpi.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -9,6 +9,7 @@
 
 #include "csv_log.hpp"
 #include "shard/parallel/collective_error.hpp"
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::io {
 namespace {
@@ -54,7 +55,7 @@ std::string read_contacts(const std::string& path, std::vector<analysis::BodyCon
 BodyHistoryWriter::BodyHistoryWriter(MPI_Comm comm, std::string path, std::size_t n_bodies,
                                      bool append)
     : comm_(comm), path_(std::move(path)), contacts_(n_bodies) {
-  MPI_Comm_rank(comm_, &rank_);
+  rank_ = parallel::rank(comm_);
   std::string error;
   if (rank_ == 0) {
     bool has_header = false;
@@ -73,7 +74,7 @@ BodyHistoryWriter::BodyHistoryWriter(MPI_Comm comm, std::string path, std::size_
     packed[4 * b + 2] = c.last;
     packed[4 * b + 3] = c.duration;
   }
-  MPI_Bcast(packed.data(), static_cast<int>(packed.size()), MPI_DOUBLE, 0, comm_);
+  parallel::broadcast(comm_, packed);
   for (std::size_t b = 0; b < n_bodies; ++b)
     contacts_[b] = {packed[4 * b] != 0.0, packed[4 * b + 1], packed[4 * b + 2], packed[4 * b + 3]};
 }

@@ -10,6 +10,7 @@
 #include "durable_file.hpp"
 #include "hdf5_support.hpp"
 #include "shard/parallel/collective_error.hpp"
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::io {
 namespace {
@@ -19,8 +20,7 @@ using detail::Handle;
 // Rank 0 of comm runs write(tmp_path) and gives the complete file its final name, or removes the
 // temporary file on a failure, which then makes every rank throw std::runtime_error.
 template <class Write> void write_atomically(MPI_Comm comm, const std::string& path, Write write) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
+  const int rank = parallel::rank(comm);
   std::string problem;
   if (rank == 0) {
     const std::string tmp_path = path + ".tmp";

@@ -15,6 +15,7 @@
 
 #include "csv_log.hpp"
 #include "shard/parallel/collective_error.hpp"
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::io {
 namespace {
@@ -101,7 +102,7 @@ std::string read_existing(const std::string& path, std::optional<double>& refere
 
 HistoryWriter::HistoryWriter(MPI_Comm comm, std::string path, bool append)
     : comm_(comm), path_(std::move(path)) {
-  MPI_Comm_rank(comm_, &rank_);
+  rank_ = parallel::rank(comm_);
   std::string error;
   if (rank_ == 0) {
     bool has_header = false;

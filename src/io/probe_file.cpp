@@ -15,6 +15,7 @@
 #include "csv_log.hpp"
 #include "durable_file.hpp"
 #include "shard/parallel/collective_error.hpp"
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::io {
 namespace {
@@ -97,7 +98,7 @@ std::string keep_through(const std::string& path, std::int64_t step,
 
 ProbeWriter::ProbeWriter(MPI_Comm comm, std::string path, std::optional<std::int64_t> resume_step)
     : comm_(comm), path_(std::move(path)) {
-  MPI_Comm_rank(comm_, &rank_);
+  rank_ = parallel::rank(comm_);
   std::string error;
   bool append = false;
   if (rank_ == 0) {
@@ -111,8 +112,8 @@ ProbeWriter::ProbeWriter(MPI_Comm comm, std::string path, std::optional<std::int
   }
   parallel::throw_if_rank0_failed(comm_, error, "probe file " + path_);
   // The kept rows reach every rank, which all analyse the same record.
-  unsigned long long n = kept_.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, comm_);
+  std::uint64_t n = kept_.size();
+  parallel::broadcast(comm_, n);
   kept_.resize(n);
   std::vector<double> values(5 * n);
   if (rank_ == 0)
@@ -124,7 +125,7 @@ ProbeWriter::ProbeWriter(MPI_Comm comm, std::string path, std::optional<std::int
       values[5 * k + 3] = s.position;
       values[5 * k + 4] = s.sound_speed;
     }
-  MPI_Bcast(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, 0, comm_);
+  parallel::broadcast(comm_, values);
   for (std::size_t k = 0; k < n; ++k) {
     auto& s = kept_[k];
     s.step = static_cast<std::int64_t>(values[5 * k]);
@@ -157,10 +158,8 @@ void ProbeWriter::write(const analysis::ProbeSample& s) {
 }
 
 void write_probe_summary(MPI_Comm comm, const std::string& path, const analysis::ProbeReport& r) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
   std::string error;
-  if (rank == 0) {
+  if (parallel::rank(comm) == 0) {
     const std::string tmp = path + ".tmp";
     const auto& p = r.pullback;
     const double nan = std::nan("");

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "shard/parallel/collective_error.hpp"
+#include "shard/parallel/collectives.hpp"
 
 namespace shard::io {
 namespace {
@@ -152,9 +153,8 @@ XdmfSeries::XdmfSeries(MPI_Comm comm, std::string path, std::vector<XdmfDump> du
 
 void XdmfSeries::add(XdmfDump dump) {
   dumps_.push_back(std::move(dump));
-  int rank = 0;
-  MPI_Comm_rank(comm_, &rank);
-  std::string error = rank == 0 ? write_atomically(path_, xdmf_document(dumps_)) : std::string();
+  std::string error =
+      parallel::rank(comm_) == 0 ? write_atomically(path_, xdmf_document(dumps_)) : std::string();
   parallel::throw_if_rank0_failed(comm_, error, "cannot write XDMF index " + path_);
 }
 

@@ -7,12 +7,12 @@
 // fragment of its own; inactive particles belong to none. Particles of different groups (the
 // bodies of a run with contact, which meet only at an interface that carries no tension) are
 // never bonded.
-#include <mpi.h>
-
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::analysis {
 

@@ -4,8 +4,6 @@
 // along a direction, and the pull-back analysis of that velocity history with the acoustic
 // estimate of the spall strength (theory manual, section "Free-surface probes and the
 // pull-back").
-#include <mpi.h>
-
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -14,6 +12,7 @@
 
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::analysis {
 

@@ -10,12 +10,11 @@
 #include <string>
 #include <vector>
 
-#include <mpi.h>
-
 #include "shard/analysis/conservation.hpp"
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
 #include "shard/io/hdf5_dump.hpp"
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::app {
 

@@ -1,7 +1,5 @@
 #pragma once
 // A run: setup, the time loop with output, history and progress, and a summary at the end.
-#include <mpi.h>
-
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -16,6 +14,7 @@
 #include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
 #include "shard/integrate/propagator.hpp"
+#include "shard/parallel/communicator.hpp"
 #include "shard/parallel/domain.hpp"
 
 namespace shard::app {

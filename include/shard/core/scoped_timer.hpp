@@ -1,13 +1,18 @@
 #pragma once
-// Adds the wall-clock seconds of a scope to an accumulator (MPI_Wtime).
-#include <mpi.h>
+// Wall-clock timing: seconds on a monotonic clock, and a scope's seconds added to an accumulator.
+#include <chrono>
 
 namespace shard::core {
 
+// Seconds since an arbitrary fixed origin (std::chrono::steady_clock).
+inline double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 class ScopedTimer {
 public:
-  explicit ScopedTimer(double& accumulator) : acc_(accumulator), t0_(MPI_Wtime()) {}
-  ~ScopedTimer() { acc_ += MPI_Wtime() - t0_; }
+  explicit ScopedTimer(double& accumulator) : acc_(accumulator), t0_(wall_seconds()) {}
+  ~ScopedTimer() { acc_ += wall_seconds() - t0_; }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
 

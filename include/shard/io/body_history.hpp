@@ -11,9 +11,8 @@
 #include <string>
 #include <vector>
 
-#include <mpi.h>
-
 #include "shard/analysis/body_motion.hpp"
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::io {
 

@@ -5,13 +5,12 @@
 // name in the same directory, flushes and renames when complete, so that a crash never leaves a
 // partial file under the final name. On a failure every rank throws std::runtime_error with
 // rank 0's message, which names the file.
-#include <mpi.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "shard/analysis/fragments.hpp"
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::io {
 

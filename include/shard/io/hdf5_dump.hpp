@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include <mpi.h>
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::io {
 

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include <mpi.h>
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::io {
 

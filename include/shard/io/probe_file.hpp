@@ -7,8 +7,6 @@
 //  <basename>_probe_<name>_summary.txt, the pull-back analysis as "key = value" lines.
 // Both are written by rank 0 of comm alone; on a failure every rank throws std::runtime_error
 // with rank 0's message, which names the file.
-#include <mpi.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -16,6 +14,7 @@
 #include <vector>
 
 #include "shard/analysis/free_surface_probe.hpp"
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::io {
 

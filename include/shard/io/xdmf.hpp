@@ -5,9 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <mpi.h>
-
 #include "shard/io/hdf5_dump.hpp"
+#include "shard/parallel/communicator.hpp"
 
 namespace shard::io {
 
