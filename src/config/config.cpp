@@ -30,14 +30,14 @@ bool solid_mechanics(const Config& cfg) {
       return true;
   for (const auto& m : cfg.materials)
     if (material::has_strength(m.strength) || m.artificial_stress.epsilon > 0.0 ||
-        m.damage.type != DamageType::none)
+        material::has_damage(m.damage))
       return true;
   return false;
 }
 
 bool damage_models(const Config& cfg) {
   for (const auto& m : cfg.materials)
-    if (m.damage.type != DamageType::none)
+    if (material::has_damage(m.damage))
       return true;
   return false;
 }
@@ -45,8 +45,8 @@ bool damage_models(const Config& cfg) {
 int max_flaws(const Config& cfg) {
   int n = 0;
   for (const auto& m : cfg.materials)
-    if (m.damage.type == DamageType::grady_kipp)
-      n = std::max(n, m.damage.grady_kipp.max_flaws);
+    if (const auto* g = std::get_if<GradyKippParameters>(&m.damage.model))
+      n = std::max(n, g->max_flaws);
   return n;
 }
 
@@ -63,7 +63,7 @@ bool compaction(const Config& cfg) {
 
 bool cagnoux_glenn(const Config& cfg) {
   for (const auto& m : cfg.materials)
-    if (m.damage.type == DamageType::cagnoux_glenn)
+    if (std::holds_alternative<CagnouxGlennParameters>(m.damage.model))
       return true;
   return false;
 }

@@ -3,6 +3,7 @@
 #include "shard/config/deck.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <variant>
 
 #include "shard/config/model_table.hpp"
@@ -44,105 +45,30 @@ ArtificialStressParameters read_artificial_stress(const TableReader& t) {
 // [material.damage]: the keys every damage model has, then each model's own.
 DamageParameters read_damage(const TableReader& t, const StrengthParameters& strength) {
   DamageParameters p;
-  p.type = t.choice<DamageType>("type", {{"none", DamageType::none},
-                                         {"grady-kipp", DamageType::grady_kipp},
-                                         {"cagnoux-glenn", DamageType::cagnoux_glenn},
-                                         {"johnson-cook", DamageType::johnson_cook}})
-               .value_or(p.type);
-  if (!t.has("type")) {
-    t.fail_missing("type");
-  }
-  std::vector<std::string_view> keys{"type", "shear_modulus", "separation"};
-  const bool crack_growth = p.type == DamageType::grady_kipp || p.type == DamageType::cagnoux_glenn;
-  if (crack_growth) {
-    keys.insert(keys.end(), {"crack_speed", "crack_dimension"});
-  }
-  switch (p.type) {
-  case DamageType::none:
-    t.allow_only({"type"});
-    return p;
-  case DamageType::grady_kipp:
-    keys.insert(keys.end(),
-                {"seeding", "weibull_k", "weibull_m", "flaw_density", "max_flaws", "flaw_limiter"});
-    break;
-  case DamageType::cagnoux_glenn:
-    keys.insert(keys.end(), {"threshold_stress", "threshold_variation", "fracture_toughness"});
-    break;
-  case DamageType::johnson_cook:
-    keys.insert(keys.end(), {"D1", "D2", "D3", "D4", "D5", "reference_strain_rate"});
-    break;
-  }
-  t.allow_only(keys);
-  if (!material::has_strength(strength)) {
-    t.fail(*t.find("type"), t.key_in("type") + " " + toml_string(*t.string("type")) +
-                                " needs a [material.strength] other than hydrodynamic");
-  }
-  p.scale_shear_modulus = t.choice<bool>("shear_modulus", {{"constant", false}, {"scaled", true}})
-                              .value_or(p.scale_shear_modulus);
-  p.separation =
-      t.choice<Separation>("separation", {{"none", Separation::none},
-                                          {"sum-exclusion", Separation::sum_exclusion},
-                                          {"smoothing-length", Separation::smoothing_length}})
-          .value_or(p.separation);
-  if (crack_growth) {
-    p.crack_speed =
-        t.number_or("crack_speed", p.crack_speed, interval(0.0, open_end, 1.0, closed_end));
-    p.crack_dimension = t.deck().geometry_name() == "2d" ? 2 : 3;
-    if (const auto d = t.integer("crack_dimension", interval(1.0, closed_end, 3.0, closed_end)))
-      p.crack_dimension = static_cast<int>(*d);
-  }
-  switch (p.type) {
-  case DamageType::none:
-    break;
-  case DamageType::grady_kipp: {
-    auto& g = p.grady_kipp;
-    g.seeding = t.choice<FlawSeeding>("seeding", {{"sphsf", FlawSeeding::sphsf},
-                                                  {"benz-asphaug", FlawSeeding::benz_asphaug}})
-                    .value_or(g.seeding);
-    g.weibull_k = t.required_number("weibull_k", greater_than(0.0));
-    g.weibull_m = t.required_number("weibull_m", greater_than(0.0));
-    if (g.seeding == FlawSeeding::sphsf) {
-      g.flaw_density = t.required_number("flaw_density", greater_than(0.0));
-    } else if (t.has("flaw_density")) {
-      t.fail(*t.find("flaw_density"), t.key_in("flaw_density") +
-                                          " is for seeding = \"sphsf\"; Benz-Asphaug seeding "
-                                          "sets the number of flaws itself");
+  const std::size_t index = model_table_index<material::DamageModels>(t);
+  material::DamageModels::visit_index(index, [&]<class M>() {
+    if (std::is_same_v<M, material::NoDamage>)
+      return;
+    if (!material::has_strength(strength)) {
+      t.fail(*t.find("type"), t.key_in("type") + " " + toml_string(*t.string("type")) +
+                                  " needs a [material.strength] other than hydrodynamic");
     }
-    if (const auto n = t.integer("max_flaws", interval(1.0, closed_end, 100000.0, closed_end)))
-      g.max_flaws = static_cast<int>(*n);
-    // The limiter is Benz & Asphaug's, for their seeding, where a particle's kept flaws are all
-    // its flaws; SPHSF keeps only the weakest max_flaws of about flaw_density V (theory manual,
-    // section 13.2).
-    g.flaw_limiter = t.boolean("flaw_limiter").value_or(g.seeding == FlawSeeding::benz_asphaug);
-    break;
-  }
-  case DamageType::cagnoux_glenn: {
-    auto& c = p.cagnoux_glenn;
-    c.threshold_stress = t.required_number("threshold_stress", greater_than(0.0));
-    c.threshold_variation = t.number_or("threshold_variation", c.threshold_variation,
-                                        interval(0.0, closed_end, 1.0, open_end));
-    c.fracture_toughness = t.required_number("fracture_toughness", greater_than(0.0));
-    break;
-  }
-  case DamageType::johnson_cook: {
-    auto& j = p.johnson_cook;
-    j.D1 = t.required_number("D1");
-    j.D2 = t.required_number("D2");
-    j.D3 = t.required_number("D3");
-    j.D4 = t.required_number("D4");
-    j.D5 = t.required_number("D5");
-    if (const auto* jc = std::get_if<material::JohnsonCookParameters>(&strength.model))
-      j.reference_strain_rate = jc->reference_strain_rate;
-    j.reference_strain_rate =
-        t.number_or("reference_strain_rate", j.reference_strain_rate, greater_than(0.0));
-    if (!(j.D1 + j.D2 > 0.0)) {
-      t.fail(*t.find("D2"), "[material.damage] D1 + D2 (the failure strain at zero triaxiality) "
-                            "must be positive, got " +
-                                detail::format_number(j.D1 + j.D2));
+    p.scale_shear_modulus = t.choice<bool>("shear_modulus", {{"constant", false}, {"scaled", true}})
+                                .value_or(p.scale_shear_modulus);
+    p.separation =
+        t.choice<Separation>("separation", {{"none", Separation::none},
+                                            {"sum-exclusion", Separation::sum_exclusion},
+                                            {"smoothing-length", Separation::smoothing_length}})
+            .value_or(p.separation);
+    if (M::crack_growth) {
+      p.crack_speed =
+          t.number_or("crack_speed", p.crack_speed, interval(0.0, open_end, 1.0, closed_end));
+      p.crack_dimension = t.deck().geometry_name() == "2d" ? 2 : 3;
+      if (const auto d = t.integer("crack_dimension", interval(1.0, closed_end, 3.0, closed_end)))
+        p.crack_dimension = static_cast<int>(*d);
     }
-    break;
-  }
-  }
+    p.model = M::read(t, strength);
+  });
   return p;
 }
 
@@ -195,7 +121,7 @@ std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
     if (const auto damage = t.subtable("damage")) {
       m.damage = read_damage(*damage, m.strength);
       if (std::holds_alternative<material::AfcStrengthParameters>(m.strength.model) &&
-          m.damage.type != DamageType::none) {
+          material::has_damage(m.damage)) {
         damage->fail(*damage->find("type"), "[material.damage] cannot be combined with strength "
                                             "type \"afc\", which has its own damage (eq. 9)");
       }

@@ -18,7 +18,7 @@ SolidResponse::SolidResponse(const std::vector<config::Material>& materials) {
             ? std::make_unique<ReferenceIsentrope>(*make_equation_of_state(m.eos), m.eos.rho0)
             : nullptr);
     scaled_shear_modulus_.push_back(m.damage.scale_shear_modulus);
-    damage_type_.push_back(m.damage.type);
+    couples_at_failure_.push_back(couples_at_failure(m.damage) ? 1 : 0);
     epsilon_.push_back(m.artificial_stress.epsilon);
     exponent_.push_back(m.artificial_stress.exponent);
     artificial_stress_ = artificial_stress_ || m.artificial_stress.epsilon > 0.0;
@@ -32,7 +32,7 @@ double SolidResponse::shear_modulus(const core::ParticleStore& s, std::size_t i)
 }
 
 double SolidResponse::coupled_damage(const core::ParticleStore& s, std::size_t i) const {
-  return material::coupled_damage(damage_type_[static_cast<std::size_t>(s.material[i])],
+  return material::coupled_damage(couples_at_failure_[static_cast<std::size_t>(s.material[i])] != 0,
                                   s.damage[i]);
 }
 

@@ -255,9 +255,10 @@ TEST(RankIndependence, GradyKippFlawsAndDamage3D) {
   cfg.boundaries.clear();
   cfg.run.title = "Grady-Kipp bar in 3D";
   // The first flaw of a (0.5 mm)^3 particle near a strain of 1e-4, as in the 1D deck.
-  cfg.materials[0].damage.grady_kipp.weibull_k = 8e15;
-  cfg.materials[0].damage.grady_kipp.flaw_density = 1e18;
-  cfg.materials[0].damage.grady_kipp.max_flaws = 50;
+  auto& flaws = std::get<config::GradyKippParameters>(cfg.materials[0].damage.model);
+  flaws.weibull_k = 8e15;
+  flaws.flaw_density = 1e18;
+  flaws.max_flaws = 50;
   compare_with_single_rank(cfg, 60, round_off);
 }
 

@@ -56,11 +56,17 @@ material::DamageStep step_of(double dt, double support) {
 
 config::DamageParameters grady_kipp(int d, bool limiter) {
   config::DamageParameters p;
-  p.type = config::DamageType::grady_kipp;
   p.crack_dimension = d;
-  p.grady_kipp.max_flaws = 3;
-  p.grady_kipp.flaw_limiter = limiter;
+  p.model = material::GradyKippParameters{.max_flaws = 3, .flaw_limiter = limiter};
   return p;
+}
+
+material::GradyKippDamage grady_kipp_model(const config::DamageParameters& p) {
+  return {p, std::get<material::GradyKippParameters>(p.model)};
+}
+
+material::CagnouxGlennDamage cagnoux_glenn_model(const config::DamageParameters& p) {
+  return {p, std::get<material::CagnouxGlennParameters>(p.model)};
 }
 
 // Advance with a fixed stress until fully damaged; returns the time taken.
@@ -85,7 +91,7 @@ TEST(GradyKippDamage, GrowsThroughSuccessiveActivations) {
   auto s = one_particle(1.5e-4 * E, 3, false);
   s.flaw_strain = {1e-4, 2e-4, 3e-4};
   s.flaw_count[0] = 3.0;
-  const material::GradyKippDamage model(grady_kipp(3, false));
+  const auto model = grady_kipp_model(grady_kipp(3, false));
   const double support = 2e-3, cg = 0.4 * s.cs[0];
   const double r1 = cg / support, r2 = std::cbrt(2.0) * r1, r3 = std::cbrt(3.0) * r1;
   const double expected =
@@ -103,7 +109,7 @@ TEST(GradyKippDamage, ConstantRateIsExactInDToTheOneOverD) {
     auto s = one_particle(5e-4 * E, 3, false);
     s.flaw_strain = {1e-4, 2e-4, 3e-4};
     s.flaw_count[0] = 3.0;
-    const material::GradyKippDamage model(grady_kipp(d, true));
+    const auto model = grady_kipp_model(grady_kipp(d, true));
     const double support = 2e-3, dt = 1e-9;
     const double rate = std::pow(3.0, 1.0 / d) * 0.4 * s.cs[0] / support;
     for (int n = 0; n < 50; ++n)
@@ -119,7 +125,7 @@ TEST(GradyKippDamage, FlawLimiterCapsDamageByActiveFraction) {
   auto s = one_particle(1.2e-4 * E, 3, false);
   s.flaw_strain = {1e-4, 2e-4, 3e-4};
   s.flaw_count[0] = 3.0;
-  const material::GradyKippDamage model(grady_kipp(3, true));
+  const auto model = grady_kipp_model(grady_kipp(3, true));
   for (int n = 0; n < 100000; ++n)
     model.advance(s, 0, step_of(1e-8, 2e-3));
   EXPECT_DOUBLE_EQ(s.damage[0], 1.0 / 3.0);
@@ -129,7 +135,7 @@ TEST(GradyKippDamage, NoGrowthInCompressionOrWithoutFlaws) {
   auto s = one_particle(-1e9, 3, false); // compression
   s.flaw_strain = {1e-6, 2e-6, 3e-6};
   s.flaw_count[0] = 3.0;
-  const material::GradyKippDamage model(grady_kipp(3, true));
+  const auto model = grady_kipp_model(grady_kipp(3, true));
   EXPECT_EQ(model.advance(s, 0, step_of(1e-8, 2e-3)), std::numeric_limits<double>::infinity());
   EXPECT_EQ(s.damage[0], 0.0);
   auto flawless = one_particle(1e9, 3, false);
@@ -155,7 +161,7 @@ TEST(GradyKippDamage, StrainIsThatOfTheIntactMaterial) {
     s.flaw_count[0] = 3.0;
     auto p = grady_kipp(3, false);
     p.scale_shear_modulus = scaled;
-    const material::GradyKippDamage model(p);
+    const auto model = grady_kipp_model(p);
     model.advance(s, 0, step_of(0.0, 2e-3));
     EXPECT_EQ(s.active_flaws[0], scaled ? 2.0 : 1.0) << "scaled shear modulus: " << scaled;
   }
@@ -166,7 +172,7 @@ TEST(GradyKippDamage, TimeStepLimitBoundsTheGrowthPerStep) {
   auto s = one_particle(5e-4 * E, 3, false);
   s.flaw_strain = {1e-4, 2e-4, 3e-4};
   s.flaw_count[0] = 3.0;
-  const material::GradyKippDamage model(grady_kipp(3, true));
+  const auto model = grady_kipp_model(grady_kipp(3, true));
   const double support = 2e-3;
   const double rate = std::cbrt(3.0) * 0.4 * s.cs[0] / support;
   // From D = 0: dt <= 0.5 (0 + 0.1) / rate.
@@ -195,10 +201,9 @@ TEST(GlennChudnovsky, SizeSolvesTheEnergyBalanceAndHasBothLimits) {
 
 TEST(CagnouxGlennDamage, OnsetAtTheThresholdThenGrowthAtTheCrackSpeed) {
   config::DamageParameters p;
-  p.type = config::DamageType::cagnoux_glenn;
-  p.cagnoux_glenn.fracture_toughness = 50e6;
+  p.model = material::CagnouxGlennParameters{.fracture_toughness = 50e6};
   p.crack_dimension = 3;
-  const material::CagnouxGlennDamage model(p);
+  const auto model = cagnoux_glenn_model(p);
   auto s = one_particle(0.9e9, 0, true);
   s.fracture_threshold[0] = 1e9;
   auto st = step_of(1e-9, 2e-3);
@@ -222,9 +227,8 @@ TEST(CagnouxGlennDamage, GrowthStopsWhileTheIntactStressIsBelowTheThreshold) {
   // Onset at 1.05 sigma_c; then the tension of the intact material falls to 0.9 sigma_c (a
   // neighbouring crack's relief): D stays; back at 1.05 sigma_c it grows at the same rate.
   config::DamageParameters p;
-  p.type = config::DamageType::cagnoux_glenn;
-  p.cagnoux_glenn.fracture_toughness = 50e6;
-  const material::CagnouxGlennDamage model(p);
+  p.model = material::CagnouxGlennParameters{.fracture_toughness = 50e6};
+  const auto model = cagnoux_glenn_model(p);
   auto s = one_particle(1.05e9, 0, true);
   s.fracture_threshold[0] = 1e9;
   auto st = step_of(1e-9, 2e-3);
@@ -300,24 +304,22 @@ TEST(JohnsonCookFailure, DamageIsTheSumOfPlasticStrainOverFailureStrain) {
 // tension and flows at its full yield stress; at D = 1 it fails as any other. A crack model at
 // the same D has half of both.
 TEST(DamageCoupling, JohnsonCookFailureLeavesTheParticleIntactUntilItFails) {
-  const auto material_with = [](config::DamageType type) {
+  const auto material_with = [](bool johnson_cook) {
     config::Material m;
     m.strength.model = material::ElasticPlasticParameters{.yield_stress = 1e9};
     m.strength.shear_modulus = G;
-    if (type == config::DamageType::johnson_cook) {
-      m.damage.type = type;
-      m.damage.johnson_cook = {0.05, 3.44, -2.12, 0.0, 0.0, 1.0};
+    if (johnson_cook) {
+      m.damage.model = material::JohnsonCookFailureParameters{0.05, 3.44, -2.12, 0.0, 0.0, 1.0};
     } else {
       m.damage = grady_kipp(3, false);
     }
     return m;
   };
-  for (const auto type : {config::DamageType::johnson_cook, config::DamageType::grady_kipp}) {
+  for (const bool jc : {true, false}) {
     config::Config cfg;
-    cfg.materials.push_back(material_with(type));
+    cfg.materials.push_back(material_with(jc));
     const material::DamageResponse response(cfg, 2.0);
     const material::SolidResponse solid(cfg.materials);
-    const bool jc = type == config::DamageType::johnson_cook;
     auto s = one_particle(1e9, 3, false);
     s.damage[0] = 0.5;
     response.reduce_tension(s);
@@ -338,9 +340,9 @@ TEST(DamageCoupling, JohnsonCookFailureLeavesTheParticleIntactUntilItFails) {
     response.reduce_tension(s);
     EXPECT_DOUBLE_EQ(s.p[0], 0.0);
   }
-  EXPECT_EQ(material::coupled_damage(config::DamageType::johnson_cook, 0.999), 0.0);
-  EXPECT_EQ(material::coupled_damage(config::DamageType::johnson_cook, 1.0), 1.0);
-  EXPECT_EQ(material::coupled_damage(config::DamageType::cagnoux_glenn, 0.3), 0.3);
+  EXPECT_EQ(material::coupled_damage(true, 0.999), 0.0);
+  EXPECT_EQ(material::coupled_damage(true, 1.0), 1.0);
+  EXPECT_EQ(material::coupled_damage(false, 0.3), 0.3);
 }
 
 TEST(DamageCoupling, TensionScalesAndFullDamageRelievesTheDeviator) {

@@ -231,11 +231,12 @@ TEST(MaterialLibrary, Steel4340MatchesSeed002Table2) {
   EXPECT_EQ(jc.m, 1.03);
   // The Johnson-Cook failure constants of the same table, with its reference strain rate.
   const config::DamageParameters& damage = c.materials.front().damage;
-  ASSERT_EQ(damage.type, config::DamageType::johnson_cook);
-  EXPECT_EQ(damage.johnson_cook.D1, 0.05);
-  EXPECT_EQ(damage.johnson_cook.D2, 3.44);
-  EXPECT_EQ(damage.johnson_cook.D3, -2.12);
-  EXPECT_EQ(damage.johnson_cook.D4, 0.002);
-  EXPECT_EQ(damage.johnson_cook.D5, 0.61);
-  EXPECT_EQ(damage.johnson_cook.reference_strain_rate, 0.002);
+  ASSERT_TRUE(std::holds_alternative<material::JohnsonCookFailureParameters>(damage.model));
+  const auto& failure = std::get<material::JohnsonCookFailureParameters>(damage.model);
+  EXPECT_EQ(failure.D1, 0.05);
+  EXPECT_EQ(failure.D2, 3.44);
+  EXPECT_EQ(failure.D3, -2.12);
+  EXPECT_EQ(failure.D4, 0.002);
+  EXPECT_EQ(failure.D5, 0.61);
+  EXPECT_EQ(failure.reference_strain_rate, 0.002);
 }

@@ -8,13 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "shard/material/damage/damage_models.hpp"
 #include "shard/material/eos/eos_models.hpp"
 #include "shard/material/strength/strength_models.hpp"
 
 namespace shard::config {
 
 using Vec3 = std::array<double, 3>; // unused trailing components are zero
+using material::CagnouxGlennParameters;
+using material::DamageParameters;
 using material::EosParameters;
+using material::FlawSeeding;
+using material::GradyKippParameters;
+using material::JohnsonCookFailureParameters;
+using material::Separation;
 using material::StrengthParameters;
 
 // two_d_cylindrical: axisymmetric, coordinates (r, z) with r >= 0 the distance from the axis.
@@ -24,9 +31,6 @@ enum class DensityMethod { summation, continuity };
 enum class Lattice { cubic, hcp };
 enum class ShapeType { segment, rectangle, disk, annulus, box, sphere, cylinder, plate };
 enum class BoundaryType { reflecting, periodic, wall, clamped };
-enum class DamageType { none, grady_kipp, cagnoux_glenn, johnson_cook };
-enum class FlawSeeding { sphsf, benz_asphaug };
-enum class Separation { none, sum_exclusion, smoothing_length };
 
 int dimension(Geometry g);
 bool cylindrical(Geometry g);
@@ -100,43 +104,6 @@ struct ParallelSection {
 struct ArtificialStressParameters {
   double epsilon = 0.0;  // fraction of the tensile principal stress, 0 <= epsilon < 1
   double exponent = 4.0; // n of f_ij^n, f_ij = W(r_ij)/W(dx), > 0
-};
-
-// Grady-Kipp / Benz-Asphaug damage growth from Weibull flaws (deck damage type "grady-kipp").
-// n(eps) = k eps^m flaws per unit volume activate at a tensile strain <= eps.
-struct GradyKippParameters {
-  FlawSeeding seeding = FlawSeeding::sphsf;
-  double weibull_k = 0.0;    // 1/m^3, > 0
-  double weibull_m = 0.0;    // Weibull modulus, > 0
-  double flaw_density = 0.0; // 1/m^3, mean flaws per unit volume (SPHSF), > 0
-  int max_flaws = 10;        // the weakest kept per particle, >= 1
-  bool flaw_limiter = true;  // D <= n_active / n_kept (Benz & Asphaug 1994); the deck's
-                             // default: only with Benz-Asphaug seeding
-};
-
-// Cagnoux-Glenn damage as Shard interprets it (theory manual, section 13): onset at a scattered
-// tensile threshold, then growth at the crack speed over the Glenn-Chudnovsky fragment size.
-struct CagnouxGlennParameters {
-  double threshold_stress = 0.0;    // Pa, mean onset stress, > 0
-  double threshold_variation = 0.1; // +- fraction of uniform scatter, 0 <= x < 1
-  double fracture_toughness = 0.0;  // Pa m^(1/2), K_IC, > 0
-};
-
-// Johnson & Cook (1985) failure strain (deck damage type "johnson-cook").
-struct JohnsonCookFailureParameters {
-  double D1 = 0.0, D2 = 0.0, D3 = 0.0, D4 = 0.0, D5 = 0.0;
-  double reference_strain_rate = 1.0; // 1/s, > 0 (default: the strength's, else 1)
-};
-
-struct DamageParameters {
-  DamageType type = DamageType::none;
-  double crack_speed = 0.4;         // crack growth speed over the longitudinal sound speed, > 0
-  int crack_dimension = 3;          // d of the D^(1/d) growth law: 3, or 2 in planar 2D
-  bool scale_shear_modulus = false; // G (1 - D) instead of a constant G
-  Separation separation = Separation::none;
-  GradyKippParameters grady_kipp;
-  CagnouxGlennParameters cagnoux_glenn;
-  JohnsonCookFailureParameters johnson_cook;
 };
 
 struct Material {

@@ -46,7 +46,7 @@ private:
   // The reference isentrope of the materials whose strength depends on the temperature.
   std::vector<std::unique_ptr<ReferenceIsentrope>> isentropes_;
   std::vector<char> scaled_shear_modulus_;
-  std::vector<config::DamageType> damage_type_;
+  std::vector<char> couples_at_failure_; // per material (coupled_damage)
   std::vector<double> epsilon_, exponent_;
   bool artificial_stress_ = false;
 };

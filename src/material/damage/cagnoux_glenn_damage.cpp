@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "shard/config/deck_reader.hpp"
+
 namespace shard::material {
 
 double glenn_chudnovsky_size(double sigma_c, double toughness, double rho, double E,
@@ -25,15 +27,29 @@ double CagnouxGlennDamage::advance(core::ParticleStore& s, std::size_t i,
   // Onset and growth both need the intact material's stress at or above the particle's
   // threshold: cracks run while they are loaded, and stop where a neighbouring crack has
   // relieved the stress.
-  const double sigma_1 = largest_principal_value(intact_stress(s, i, p_.scale_shear_modulus));
+  const double sigma_1 =
+      largest_principal_value(intact_stress(s, i, settings_.scale_shear_modulus));
   if (sigma_1 < s.fracture_threshold[i])
     return std::numeric_limits<double>::infinity();
   if (s.fragment_size[i] == 0.0)
-    s.fragment_size[i] = glenn_chudnovsky_size(
-        s.fracture_threshold[i], p_.cagnoux_glenn.fracture_toughness, s.rho[i],
-        young_modulus(s, i, step.shear_modulus), step.tensile_strain_rate);
-  const double rate = 2.0 * p_.crack_speed * s.cs[i] / s.fragment_size[i];
-  return grow_damage(D, rate, 1.0, p_.crack_dimension, step);
+    s.fragment_size[i] =
+        glenn_chudnovsky_size(s.fracture_threshold[i], p_.fracture_toughness, s.rho[i],
+                              young_modulus(s, i, step.shear_modulus), step.tensile_strain_rate);
+  const double rate = 2.0 * settings_.crack_speed * s.cs[i] / s.fragment_size[i];
+  return grow_damage(D, rate, 1.0, settings_.crack_dimension, step);
+}
+
+CagnouxGlennDamage::Parameters CagnouxGlennDamage::read(const config::detail::TableReader& t,
+                                                        const StrengthParameters&) {
+  using config::detail::greater_than;
+  using config::detail::interval;
+  Parameters c;
+  c.threshold_stress = t.required_number("threshold_stress", greater_than(0.0));
+  c.threshold_variation = t.number_or(
+      "threshold_variation", c.threshold_variation,
+      interval(0.0, config::detail::Range::End::closed, 1.0, config::detail::Range::End::open));
+  c.fracture_toughness = t.required_number("fracture_toughness", greater_than(0.0));
+  return c;
 }
 
 } // namespace shard::material

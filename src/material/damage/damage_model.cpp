@@ -5,10 +5,6 @@
 
 #include <Eigen/Dense>
 
-#include "shard/material/damage/cagnoux_glenn_damage.hpp"
-#include "shard/material/damage/grady_kipp_damage.hpp"
-#include "shard/material/damage/johnson_cook_failure.hpp"
-
 namespace shard::material {
 
 SymmetricTensor cauchy_stress(const core::ParticleStore& s, std::size_t i) {
@@ -58,23 +54,8 @@ double grow_damage(double& D, double rate, double cap, int d, const DamageStep& 
   return step.damage_factor * (root + 0.1) / rate;
 }
 
-std::unique_ptr<DamageModel> make_damage_model(const config::Material& material) {
-  const auto& d = material.damage;
-  switch (d.type) {
-  case config::DamageType::none:
-    return nullptr;
-  case config::DamageType::grady_kipp:
-    return std::make_unique<GradyKippDamage>(d);
-  case config::DamageType::cagnoux_glenn:
-    return std::make_unique<CagnouxGlennDamage>(d);
-  case config::DamageType::johnson_cook:
-    return std::make_unique<JohnsonCookFailure>(d.johnson_cook, material.strength);
-  }
-  return nullptr;
-}
-
-double coupled_damage(config::DamageType type, double D) {
-  if (type == config::DamageType::johnson_cook)
+double coupled_damage(bool couples_at_failure, double D) {
+  if (couples_at_failure)
     return D >= 1.0 ? 1.0 : 0.0;
   return D;
 }

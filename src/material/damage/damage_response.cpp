@@ -8,8 +8,8 @@ namespace shard::material {
 DamageResponse::DamageResponse(const config::Config& cfg, double kernel_support)
     : kernel_support_(kernel_support), damage_factor_(cfg.time.damage_factor) {
   for (const auto& m : cfg.materials) {
-    models_.push_back(make_damage_model(m));
-    type_.push_back(m.damage.type);
+    models_.push_back(make_damage_model(m.damage, m.strength));
+    couples_at_failure_.push_back(couples_at_failure(m.damage) ? 1 : 0);
     shear_modulus_.push_back(m.strength.shear_modulus);
     sum_exclusion_.push_back(m.damage.separation == config::Separation::sum_exclusion);
     smoothing_length_.push_back(m.damage.separation == config::Separation::smoothing_length);
@@ -19,7 +19,8 @@ DamageResponse::DamageResponse(const config::Config& cfg, double kernel_support)
 }
 
 double DamageResponse::coupled(const core::ParticleStore& s, std::size_t i) const {
-  return coupled_damage(type_[static_cast<std::size_t>(s.material[i])], s.damage[i]);
+  return coupled_damage(couples_at_failure_[static_cast<std::size_t>(s.material[i])] != 0,
+                        s.damage[i]);
 }
 
 void DamageResponse::reduce_tension(core::ParticleStore& s) const {

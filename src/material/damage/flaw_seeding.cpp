@@ -9,11 +9,11 @@
 
 namespace shard::material {
 
-double sphsf_weibull_scale(const config::GradyKippParameters& g) {
+double sphsf_weibull_scale(const GradyKippParameters& g) {
   return std::pow(g.flaw_density / g.weibull_k, 1.0 / g.weibull_m);
 }
 
-double sphsf_flaws(const config::GradyKippParameters& g, double volume, std::uint64_t key,
+double sphsf_flaws(const GradyKippParameters& g, double volume, std::uint64_t key,
                    std::span<double> strains) {
   const core::CounterRng rng(key);
   const double mean = g.flaw_density * volume;
@@ -35,7 +35,7 @@ double sphsf_flaws(const config::GradyKippParameters& g, double volume, std::uin
   return n;
 }
 
-void benz_asphaug_flaws(const config::GradyKippParameters& g, std::span<const double> volumes,
+void benz_asphaug_flaws(const GradyKippParameters& g, std::span<const double> volumes,
                         std::uint64_t key, std::vector<double>& strains,
                         std::vector<double>& counts) {
   const std::size_t n = volumes.size();
@@ -80,9 +80,9 @@ void seed_damage(const config::Config& cfg, core::ParticleStore& s) {
         members.push_back(i);
     std::sort(members.begin(), members.end(),
               [&s](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
-    if (d.type == config::DamageType::cagnoux_glenn) {
+    if (const auto* cg = std::get_if<CagnouxGlennParameters>(&d.model)) {
       // sigma_c,i = sigma_c (1 + x (2 U_i - 1)), U_i uniform in [0, 1).
-      const auto& c = d.cagnoux_glenn;
+      const auto& c = *cg;
       for (const std::size_t i : members) {
         const double u = core::counter_uniform(
             cfg.run.seed, s.id[i],
@@ -91,11 +91,12 @@ void seed_damage(const config::Config& cfg, core::ParticleStore& s) {
             c.threshold_stress * (1.0 + c.threshold_variation * (2.0 * u - 1.0));
       }
     }
-    if (d.type != config::DamageType::grady_kipp)
+    const auto* gk = std::get_if<GradyKippParameters>(&d.model);
+    if (gk == nullptr)
       continue;
-    const auto& g = d.grady_kipp;
+    const auto& g = *gk;
     const auto mine = static_cast<std::size_t>(g.max_flaws);
-    if (g.seeding == config::FlawSeeding::sphsf) {
+    if (g.seeding == FlawSeeding::sphsf) {
       for (const std::size_t i : members) {
         const auto key = core::counter_key(cfg.run.seed, s.id[i],
                                            static_cast<std::uint64_t>(core::RandomStream::flaws));

@@ -15,9 +15,22 @@
 //   - growth (Shard): cracks nucleated a distance s apart run at c_g = crack_speed c_L and join
 //     when they have crossed s/2, d(D^(1/d))/dt = 2 c_g / s, while sigma_1 >= sigma_c,i (the
 //     relief of a neighbouring crack stops a particle's growth).
+#include <array>
+#include <memory>
+#include <string_view>
+
 #include "shard/material/damage/damage_model.hpp"
+#include "shard/material/strength/strength_models.hpp"
 
 namespace shard::material {
+
+// Onset at a scattered tensile threshold, then growth at the crack speed over the
+// Glenn-Chudnovsky fragment size (deck damage type "cagnoux-glenn").
+struct CagnouxGlennParameters {
+  double threshold_stress = 0.0;    // Pa, mean onset stress, > 0
+  double threshold_variation = 0.1; // +- fraction of uniform scatter, 0 <= x < 1
+  double fracture_toughness = 0.0;  // Pa m^(1/2), K_IC, > 0
+};
 
 // s of Glenn & Chudnovsky (m) for the onset stress sigma_c (Pa), K_IC (Pa m^(1/2)), rho, E and
 // the tensile strain rate (1/s, the low-rate limit for rate <= 0).
@@ -26,11 +39,32 @@ double glenn_chudnovsky_size(double sigma_c, double toughness, double rho, doubl
 
 class CagnouxGlennDamage final : public DamageModel {
 public:
-  explicit CagnouxGlennDamage(const config::DamageParameters& p) : p_(p) {}
+  // The model's entry in the registry (damage_models.hpp) and its deck schema.
+  using Parameters = CagnouxGlennParameters;
+  static constexpr std::string_view deck_type = "cagnoux-glenn";
+  static constexpr std::array<std::string_view, 8> deck_keys{"type",
+                                                             "shear_modulus",
+                                                             "separation",
+                                                             "crack_speed",
+                                                             "crack_dimension",
+                                                             "threshold_stress",
+                                                             "threshold_variation",
+                                                             "fracture_toughness"};
+  static constexpr bool crack_growth = true;
+  static constexpr bool couples_at_failure = false;
+  static Parameters read(const config::detail::TableReader& t, const StrengthParameters& strength);
+  static std::unique_ptr<DamageModel> make(const DamageSettings& settings, const Parameters& p,
+                                           const StrengthParameters&) {
+    return std::make_unique<CagnouxGlennDamage>(settings, p);
+  }
+
+  CagnouxGlennDamage(const DamageSettings& settings, const CagnouxGlennParameters& p)
+      : settings_(settings), p_(p) {}
   double advance(core::ParticleStore& s, std::size_t i, const DamageStep& step) const override;
 
 private:
-  config::DamageParameters p_;
+  DamageSettings settings_;
+  CagnouxGlennParameters p_;
 };
 
 } // namespace shard::material

@@ -5,11 +5,26 @@
 #include <limits>
 #include <memory>
 
-#include "shard/config/config.hpp"
 #include "shard/core/particle_store.hpp"
 #include "shard/material/strength/symmetric_tensor.hpp"
 
+namespace shard::config::detail {
+class TableReader;
+}
+
 namespace shard::material {
+
+// How fully damaged particles separate (theory manual, section 13.5).
+enum class Separation { none, sum_exclusion, smoothing_length };
+
+// The keys every damage model has ([material.damage] shear_modulus and separation), and those of
+// the crack-growth models (crack_speed, crack_dimension).
+struct DamageSettings {
+  double crack_speed = 0.4;         // crack growth speed over the longitudinal sound speed, > 0
+  int crack_dimension = 3;          // d of the D^(1/d) growth law: 3, or 2 in planar 2D
+  bool scale_shear_modulus = false; // G (1 - D) instead of a constant G
+  Separation separation = Separation::none;
+};
 
 // What a model needs besides the particle's fields.
 struct DamageStep {
@@ -53,15 +68,13 @@ double young_modulus(const core::ParticleStore& s, std::size_t i, double shear_m
 // 0.1 damage_factor from zero.
 double grow_damage(double& D, double rate, double cap, int d, const DamageStep& step);
 
-// nullptr for no damage.
-std::unique_ptr<DamageModel> make_damage_model(const config::Material& material);
-
 // The damage the coupling of section 13.5 acts with (the yield stress (1 - D) Y, the tension
 // (1 - D) p, G (1 - D), the smoothing length (1 - 0.2 D)). The crack models (Grady-Kipp,
 // Cagnoux-Glenn) relieve a particle as their cracks grow: D itself. Johnson-Cook failure is a
 // failure indicator, D = sum Delta eps_p / eps_f, whose constants were fitted to the strain
 // at fracture of specimens that carried their full load until then (Johnson & Cook 1985; as
-// Abaqus's Johnson-Cook damage initiation): 0 until D reaches 1, then 1.
-double coupled_damage(config::DamageType type, double D);
+// Abaqus's Johnson-Cook damage initiation): 0 until D reaches 1, then 1. A model says which with
+// `static constexpr bool couples_at_failure` (damage_models.hpp).
+double coupled_damage(bool couples_at_failure, double D);
 
 } // namespace shard::material

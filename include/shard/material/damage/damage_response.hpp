@@ -42,7 +42,7 @@ private:
   double coupled(const core::ParticleStore& s, std::size_t i) const;
 
   std::vector<std::unique_ptr<DamageModel>> models_;
-  std::vector<config::DamageType> type_;
+  std::vector<char> couples_at_failure_; // per material (coupled_damage)
   std::vector<double> shear_modulus_;
   std::vector<char> sum_exclusion_, smoothing_length_;
   double kernel_support_;

@@ -26,18 +26,18 @@
 namespace shard::material {
 
 // eps0 of the SPHSF Weibull distribution.
-double sphsf_weibull_scale(const config::GradyKippParameters& g);
+double sphsf_weibull_scale(const GradyKippParameters& g);
 
 // One particle's SPHSF flaws: writes the weakest min(N, strains.size()) activation strains in
 // ascending order to `strains` (the rest are zero) and returns N, the number of flaws drawn for
 // the volume (m^3). For nbar V > 10^9 the Poisson count is drawn as a rounded normal deviate.
-double sphsf_flaws(const config::GradyKippParameters& g, double volume, std::uint64_t key,
+double sphsf_flaws(const GradyKippParameters& g, double volume, std::uint64_t key,
                    std::span<double> strains);
 
 // Benz-Asphaug flaws for the particles of one material, given their volumes (m^3) in a fixed
 // order: `strains` gets max_flaws strains per particle (ascending, zero-padded), `counts` the
 // number of flaws each particle received.
-void benz_asphaug_flaws(const config::GradyKippParameters& g, std::span<const double> volumes,
+void benz_asphaug_flaws(const GradyKippParameters& g, std::span<const double> volumes,
                         std::uint64_t key, std::vector<double>& strains,
                         std::vector<double>& counts);
 
