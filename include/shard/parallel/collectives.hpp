@@ -17,7 +17,7 @@ namespace shard::parallel {
 int rank(MPI_Comm comm);
 int size(MPI_Comm comm);
 
-// The MPI datatype of a C++ arithmetic type.
+// The MPI datatype of a C++ arithmetic type (int is std::int32_t).
 template <class T> MPI_Datatype mpi_type() {
   if constexpr (std::is_same_v<T, double>)
     return MPI_DOUBLE;
@@ -27,10 +27,6 @@ template <class T> MPI_Datatype mpi_type() {
     return MPI_INT32_T;
   else if constexpr (std::is_same_v<T, std::uint64_t>)
     return MPI_UINT64_T;
-  else if constexpr (std::is_same_v<T, unsigned>)
-    return MPI_UNSIGNED;
-  else if constexpr (std::is_same_v<T, char>)
-    return MPI_CHAR;
   else
     static_assert(std::is_same_v<T, double>, "no MPI datatype for this type");
 }
