@@ -17,6 +17,7 @@
 #include "shard/io/history.hpp"
 #include "shard/io/probe_file.hpp"
 #include "shard/io/xdmf.hpp"
+#include "shard/parallel/collective_error.hpp"
 #include "shard/parallel/collectives.hpp"
 #include "shard/setup/problem_setup.hpp"
 #include "shard/version.hpp"
@@ -60,13 +61,10 @@ void prepare_output_dir(const std::string& dir, const std::string& base, bool fo
         problem = "cannot create output directory '" + dir + "': " + ec.message();
     }
   }
-  int bad = problem.empty() ? 0 : 1;
-  parallel::broadcast(dom.comm(), bad);
-  if (bad) {
-    if (!dom.is_root())
-      problem = "output directory problem (see rank 0)";
+  // Rank 0 decides: every rank stops with its message (an input error, exit status 2).
+  parallel::broadcast(dom.comm(), problem, 0);
+  if (!problem.empty())
     throw InputError(problem);
-  }
 }
 
 template <class T> std::vector<T> first_n(const std::vector<T>& values, std::size_t n) {
@@ -287,10 +285,7 @@ void Simulation::checkpoint(RunState& state) {
     if (ec)
       problem = "cannot create checkpoint directory '" + dir.string() + "': " + ec.message();
   }
-  int bad = problem.empty() ? 0 : 1;
-  parallel::broadcast(domain_.comm(), bad);
-  if (bad)
-    throw std::runtime_error(domain_.is_root() ? problem : "checkpoint directory problem");
+  parallel::throw_if_rank0_failed(domain_.comm(), problem, "");
   write_checkpoint(domain_.comm(), path.string(), cfg_, store_, state);
   // The newest checkpoint is named in `latest` (replaced atomically); older ones beyond `keep`
   // go only after the new one is complete.

@@ -42,14 +42,6 @@ bool damage_models(const Config& cfg) {
   return false;
 }
 
-int max_flaws(const Config& cfg) {
-  int n = 0;
-  for (const auto& m : cfg.materials)
-    if (const auto* g = std::get_if<GradyKippParameters>(&m.damage.model))
-      n = std::max(n, g->max_flaws);
-  return n;
-}
-
 bool reports_fragments(const Config& cfg) {
   return cfg.fragments.enabled || damage_models(cfg);
 }
@@ -57,13 +49,6 @@ bool reports_fragments(const Config& cfg) {
 bool compaction(const Config& cfg) {
   for (const auto& m : cfg.materials)
     if (material::has_compaction(m.eos))
-      return true;
-  return false;
-}
-
-bool cagnoux_glenn(const Config& cfg) {
-  for (const auto& m : cfg.materials)
-    if (std::holds_alternative<CagnouxGlennParameters>(m.damage.model))
       return true;
   return false;
 }

@@ -50,21 +50,37 @@ void ParticleStore::enable_solid() {
   add("contact_normal", dim_, "1/m", contact_normal);
 }
 
-void ParticleStore::enable_damage(int max_flaws, bool cagnoux_glenn) {
-  if (!solid_)
-    throw std::logic_error("ParticleStore::enable_damage: call enable_solid first");
-  if (n_total_ != 0)
-    throw std::logic_error("ParticleStore::enable_damage: the store already has particles");
-  if (max_flaws > 0 && max_flaws_ == 0) {
-    max_flaws_ = max_flaws;
+void ParticleStore::enable_flaws(int max_flaws) {
+  check_damage_registration("enable_flaws");
+  if (max_flaws <= max_flaws_)
+    return;
+  if (max_flaws_ == 0) {
     add("flaw_strain", max_flaws, "1", flaw_strain);
     add("flaw_count", 1, "1", flaw_count);
     add("active_flaws", 1, "1", active_flaws);
+  } else { // a wider population for a later material
+    for (auto& f : registry_)
+      if (f.data == &flaw_strain)
+        f.components = max_flaws;
+    record_doubles_ += static_cast<std::size_t>(max_flaws - max_flaws_);
   }
-  if (cagnoux_glenn && find("fracture_threshold") == nullptr) {
-    add("fracture_threshold", 1, "Pa", fracture_threshold);
-    add("fragment_size", 1, "m", fragment_size);
-  }
+  max_flaws_ = max_flaws;
+}
+
+void ParticleStore::enable_fracture_onset() {
+  check_damage_registration("enable_fracture_onset");
+  if (find("fracture_threshold") != nullptr)
+    return;
+  add("fracture_threshold", 1, "Pa", fracture_threshold);
+  add("fragment_size", 1, "m", fragment_size);
+}
+
+void ParticleStore::check_damage_registration(const char* what) const {
+  if (!solid_)
+    throw std::logic_error(std::string("ParticleStore::") + what + ": call enable_solid first");
+  if (n_total_ != 0)
+    throw std::logic_error(std::string("ParticleStore::") + what +
+                           ": the store already has particles");
 }
 
 void ParticleStore::enable_compaction() {

@@ -12,6 +12,7 @@
 #include "shard/boundary/ghost_boundaries.hpp"
 #include "shard/core/scoped_timer.hpp"
 #include "shard/hydro/sph_equations.hpp"
+#include "shard/integrate/field_exchange.hpp"
 #include "shard/integrate/state_check.hpp"
 #include "shard/integrate/time_step.hpp"
 #include "shard/kernel/kernel.hpp"
@@ -35,37 +36,11 @@ template <int D, class Shape> class HydroPropagator final : public Propagator {
 public:
   HydroPropagator(const config::Config& cfg, core::ParticleStore& s, parallel::Domain& dom)
       : cfg_(cfg), s_(s), dom_(dom), ghosts_(with_axis(cfg), D), solid_(cfg.materials),
-        damage_(cfg, kappa) {
+        damage_(cfg, kappa), packages_(cfg, with_axis(cfg), solid_, damage_),
+        exchange_(s, dom, ghosts_, reconstruction_gradient_) {
     for (const auto& m : cfg.materials)
       eos_.push_back(material::make_equation_of_state(m.eos));
-    params_.viscosity = cfg.sph.viscosity;
-    params_.continuity = cfg.sph.density == config::DensityMethod::continuity;
-    params_.xsph = cfg.sph.xsph;
-    params_.cfl = cfg.time.cfl;
-    params_.inert = cfg.sph.active_box.has_value() || std::isfinite(cfg.sph.max_velocity);
-    params_.contact = cfg.contact.enabled && cfg.contact.method == config::ContactMethod::penalty;
-    params_.no_tension_interface =
-        cfg.contact.enabled && cfg.contact.method == config::ContactMethod::no_tension;
-
-    params_.contact_stiffness = cfg.contact.stiffness;
-    params_.contact_friction = cfg.contact.friction;
-    params_.sum_exclusion = damage_.sum_exclusion();
-    params_.artificial_stress = solid_.artificial_stress();
-    params_.artificial_stress_exponent = solid_.artificial_stress_exponents();
-    params_.h_over_dx = cfg.sph.h_over_dx;
-    params_.velocity_gradient = &velocity_gradient_;
-    if (cylindrical_ && cfg.sph.axis_energy_correction)
-      params_.axis_energy = &axis_energy_;
-    for (const auto& b : with_axis(cfg)) { // indexed like the ghost boundaries
-      hydro::ForceParameters::FrictionWall w;
-      if (b.type == config::BoundaryType::wall) {
-        w.mu = b.friction;
-        for (int d = 0; d < D; ++d)
-          w.n[d] = b.normal[static_cast<std::size_t>(d)];
-      }
-      friction_ = friction_ || w.mu > 0.0;
-      params_.walls.push_back(w);
-    }
+    packages_.stress.bind_velocity_gradient(&velocity_gradient_);
   }
 
   double initialise() override { return evaluate(); }
@@ -87,7 +62,7 @@ public:
         s_.u_half[i] = s_.u[i] + half * s_.du_dt[i];
         s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
       }
-      if (params_.continuity)
+      if (packages_.continuity)
         for (std::size_t i = 0; i < n; ++i) {
           s_.rho_half[i] = s_.rho[i] + half * s_.drho_dt[i];
           s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
@@ -107,7 +82,7 @@ public:
         s_.v[i] = s_.v_half[i] + half * s_.a[i];
       for (std::size_t i = 0; i < n; ++i)
         s_.u[i] = s_.u_half[i] + half * s_.du_dt[i];
-      if (params_.continuity)
+      if (packages_.continuity)
         for (std::size_t i = 0; i < n; ++i)
           s_.rho[i] = s_.rho_half[i] + half * s_.drho_dt[i];
       if (s_.solid())
@@ -303,10 +278,8 @@ private:
       halo_at_repartition_ = halo_now_;
     repartitioned_ = false;
     ghosts_.generate(s_, reach);
-    if (friction_) {
-      params_.ghost_base = ghosts_.first_ghost();
-      params_.ghost_wall = ghosts_.ghost_walls();
-    }
+    if (packages_.wall_friction.any())
+      packages_.wall_friction.bind_ghosts(ghosts_.first_ghost(), ghosts_.ghost_walls());
     h_search_.resize(s_.size());
     for (std::size_t i = 0; i < s_.size(); ++i)
       h_search_[i] = (1.0 + skin) * s_.h[i];
@@ -369,21 +342,10 @@ private:
       for (std::size_t i = 0; i < s_.n_real(); ++i)
         s_.h[i] = cfg_.sph.h_over_dx * std::pow(planar_mass(i) / s_.rho[i], 1.0 / D) *
                   (damage_.any() ? damage_.smoothing_length_factor(s_, i) : 1.0);
-      if (lists_valid()) {
-        // The contact normals of the density pass weigh the neighbours by m / rho: with
-        // continuity density their rho must be the integrated one of this step as well.
-        const bool rho_now = params_.contact && params_.continuity;
-        std::vector<parallel::FieldRef> fields{{&s_.x, D}, {&s_.v, D}, {&s_.h, 1}, {&s_.active, 1}};
-        std::vector<std::vector<double>*> scalars{&s_.h, &s_.active};
-        if (rho_now) {
-          fields.push_back({&s_.rho, 1});
-          scalars.push_back(&s_.rho);
-        }
-        dom_.update_halo(s_, fields);
-        ghosts_.follow_sources(s_, scalars, {&s_.v});
-      } else {
+      if (lists_valid())
+        exchange_.follow(packages_.density_fields());
+      else
         build_lists();
-      }
     }
     // A repartition in build_lists changes the set of real particles.
     const std::size_t n = s_.n_real();
@@ -393,7 +355,7 @@ private:
         ring_[i] = 2.0 * std::numbers::pi *
                    (s_.x[i * D] < 0.0 ? std::min(s_.x[i * D], -tiny_radius_)
                                       : std::max(s_.x[i * D], tiny_radius_)); // signed
-      params_.ring = ring_.data();
+
       // The ghosts' ring masses follow the ring radius of their image: m' = m r' / r (-m on the
       // axis), the linear extension of eta = 2 pi r rho across the mirror.
       mass_factor_.assign(s_.size(), 1.0);
@@ -401,15 +363,18 @@ private:
       const std::size_t base = ghosts_.first_ghost();
       for (std::size_t k = 0; k < src.size(); ++k) // sources come before their images
         mass_factor_[base + k] = mass_factor_[src[k]] * ring_[base + k] / ring_[src[k]];
-      params_.mass_factor = mass_factor_.data();
     }
+    packages_.axisymmetric.bind(
+        cylindrical_ ? ring_.data() : nullptr, cylindrical_ ? mass_factor_.data() : nullptr,
+        cylindrical_ && cfg_.sph.axis_energy_correction ? &axis_energy_ : nullptr);
     {
       core::ScopedTimer t(times_.density);
       if (cfg_.sph.viscosity.limited_reconstruction)
         reconstruction_gradient_.resize(s_.size() * 9);
       hydro::density_sums<D, Shape>(
-          s_, nl_, !params_.continuity, cfg_.sph.gradient_correction, params_.inert,
-          params_.contact, params_.ring, params_.mass_factor,
+          s_, nl_, !packages_.continuity, cfg_.sph.gradient_correction, packages_.inert,
+          packages_.contact.penalty(), cylindrical_ ? ring_.data() : nullptr,
+          cylindrical_ ? mass_factor_.data() : nullptr,
           cfg_.sph.viscosity.limited_reconstruction ? reconstruction_gradient_.data() : nullptr);
     }
     equation_of_state();
@@ -419,44 +384,23 @@ private:
       solid_.compute_artificial_stress(s_);
     }
     check_all();
-    dom_.update_halo(
-        s_, {{&s_.rho, 1}, {&s_.p, 1}, {&s_.cs, 1}, {&s_.div_v, 1}, {&s_.curl_v, 1}, {&s_.u, 1}});
-    ghosts_.refresh(s_, {&s_.rho, &s_.p, &s_.cs, &s_.div_v, &s_.curl_v, &s_.u}, {});
-    if (cfg_.sph.viscosity.limited_reconstruction) {
-      dom_.update_halo(s_, {{&reconstruction_gradient_, 9}});
-      ghosts_.refresh(s_, {}, {}, {}, {&reconstruction_gradient_});
-      params_.reconstruction_gradient = reconstruction_gradient_.data();
-    }
-    if (s_.solid()) {
-      std::vector<parallel::FieldRef> fields{
-          {&s_.stress_deviator, 6}, {&s_.artificial_stress, 6}, {&s_.gradient_correction, 6}};
-      std::vector<std::vector<double>*> scalars, vectors;
-      if (damage_.any()) {
-        fields.push_back({&s_.damage, 1});
-        scalars.push_back(&s_.damage);
-      }
-      // The contact normal of a pair is n_j - n_i: halo and boundary ghosts need theirs.
-      if (params_.contact) {
-        fields.push_back({&s_.contact_normal, D});
-        vectors.push_back(&s_.contact_normal);
-      }
-      dom_.update_halo(s_, fields);
-      ghosts_.refresh(s_, scalars, vectors,
-                      {&s_.stress_deviator, &s_.artificial_stress, &s_.gradient_correction});
-      params_.damage = damage_.uses_sum_exclusion() ? s_.damage.data() : nullptr;
-    }
+    // One exchange of what the active packages read from the neighbours.
+    exchange_.refresh(packages_.force_fields(s_.solid()));
+    packages_.pressure_viscosity.bind_reconstruction(
+        cfg_.sph.viscosity.limited_reconstruction ? reconstruction_gradient_.data() : nullptr);
+    packages_.sum_exclusion.bind(s_.damage.data());
     double dt_courant;
     {
       core::ScopedTimer t(times_.forces);
-      params_.interface_force = s_.interface_force.empty() ? nullptr : s_.interface_force.data();
+      packages_.interface_force = s_.interface_force.empty() ? nullptr : s_.interface_force.data();
       if (s_.solid()) {
         velocity_gradient_.resize(n * 9);
-        if (params_.axis_energy != nullptr)
+        if (cylindrical_ && cfg_.sph.axis_energy_correction)
           axis_energy_.reset(n);
-        dt_courant = hydro::momentum_energy<D, Shape, true>(s_, nl_, params_);
+        dt_courant = hydro::momentum_energy<D, Shape, true>(s_, nl_, packages_);
         solid_.stress_rate(s_, velocity_gradient_);
       } else {
-        dt_courant = hydro::momentum_energy<D, Shape, false>(s_, nl_, params_);
+        dt_courant = hydro::momentum_energy<D, Shape, false>(s_, nl_, packages_);
       }
       // Clamped particles keep their prescribed velocity.
       for (std::size_t i = 0; i < n; ++i)
@@ -468,7 +412,7 @@ private:
     const double dt_force =
         dom_.min(force_limited_dt(D, s_.a.data(), s_.h.data(), n, cfg_.time.force_factor));
     const double dt = std::min(dt_courant, dt_force);
-    if (params_.axis_energy != nullptr)
+    if (cylindrical_ && cfg_.sph.axis_energy_correction)
       return_axis_energy(dt);
     return dt;
   }
@@ -508,7 +452,8 @@ private:
   // 3 x 3 per particle present, for the viscosity's limited reconstruction
   std::vector<double> reconstruction_gradient_;
   hydro::AxisEnergyBudget axis_energy_; // axisymmetric geometry, with the correction on
-  hydro::ForceParameters params_;
+  hydro::ForcePackages packages_;
+  FieldExchange exchange_;
   neighbour::CellList nl_;
   PhaseTimes times_;
   std::vector<double> x_build_, h_build_, h_search_;
@@ -521,7 +466,6 @@ private:
   std::int64_t halo_now_ = 0, halo_at_repartition_ = 0;
   bool built_ = false;
   long builds_ = 0;
-  bool friction_ = false;
   const bool cylindrical_ = config::cylindrical(cfg_.run.geometry);
   static constexpr double tiny_radius_ = 1e-300;
   std::vector<double> ring_;        // 2 pi r per particle present (signed), axisymmetric geometry

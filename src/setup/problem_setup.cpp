@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "shard/core/counter_random.hpp"
+#include "shard/material/damage/damage_models.hpp"
 #include "shard/material/damage/flaw_seeding.hpp"
 #include "shard/setup/lattice.hpp"
 #include "shard/setup/shapes.hpp"
@@ -15,8 +16,8 @@ namespace shard::setup {
 void register_fields(const config::Config& cfg, core::ParticleStore& s) {
   if (config::solid_mechanics(cfg))
     s.enable_solid();
-  if (config::damage_models(cfg))
-    s.enable_damage(config::max_flaws(cfg), config::cagnoux_glenn(cfg));
+  for (const auto& m : cfg.materials)
+    material::add_damage_fields(s, m.damage);
   if (config::compaction(cfg))
     s.enable_compaction();
   if (cfg.bodies.size() > 1)

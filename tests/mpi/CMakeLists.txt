@@ -25,6 +25,18 @@ foreach(ranks 1 2 3 4)
                        ENVIRONMENT "${env}")
 endforeach()
 
+# One exchange of the fields the physics packages declare, in the halo and the boundary ghosts.
+add_executable(shard_mpi_exchange_tests mpi_test_main.cpp test_field_exchange.cpp)
+target_link_libraries(shard_mpi_exchange_tests PRIVATE shard_lib GTest::gtest)
+foreach(ranks 1 3)
+  shard_mpi_environment(env ${ranks})
+  add_test(NAME mpi_field_exchange_np${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:shard_mpi_exchange_tests> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(mpi_field_exchange_np${ranks} PROPERTIES LABELS mpi TIMEOUT 300
+                       PROCESSORS ${ranks} ENVIRONMENT "${env}")
+endforeach()
+
 # A sample run for the Python checks of the format and of tools/plot_dump.py.
 add_executable(write_io_sample write_io_sample.cpp)
 target_link_libraries(write_io_sample PRIVATE shard_lib)

@@ -7,9 +7,11 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "shard/core/particle_store.hpp"
 #include "shard/material/damage/cagnoux_glenn_damage.hpp"
+#include "shard/material/damage/damage_models.hpp"
 #include "shard/material/damage/damage_response.hpp"
 #include "shard/material/damage/grady_kipp_damage.hpp"
 #include "shard/material/damage/johnson_cook_failure.hpp"
@@ -27,7 +29,9 @@ constexpr double rho = 7800.0, G = 80e9, K = 160e9;
 core::ParticleStore one_particle(double sigma, int max_flaws, bool cagnoux_glenn) {
   core::ParticleStore s(3);
   s.enable_solid();
-  s.enable_damage(max_flaws, cagnoux_glenn);
+  s.enable_flaws(max_flaws);
+  if (cagnoux_glenn)
+    s.enable_fracture_onset();
   s.resize_real(1);
   s.rho[0] = rho;
   s.cs[0] = std::sqrt((K + 4.0 * G / 3.0) / rho);
@@ -411,4 +415,40 @@ TEST(DamageSeparation, SmoothingLengthShrinksToEightTenths) {
   s.damage[0] = 1.0;
   EXPECT_DOUBLE_EQ(response.smoothing_length_factor(s, 0), 0.8);
   EXPECT_FALSE(response.uses_sum_exclusion());
+}
+
+// Each damage model registers the per-particle state it keeps; the store itself names no model.
+// A later material with more flaws widens the population, and the particle record grows with it.
+TEST(DamageFields, EachModelRegistersItsOwnState) {
+  core::ParticleStore s(3);
+  s.enable_solid();
+  const std::size_t solid_record = s.record_doubles();
+  const auto registered = [&](const char* name) { return s.find(name) != nullptr; };
+  material::DamageParameters none, jc, cg, gk5, gk12;
+  jc.model = material::JohnsonCookFailureParameters{};
+  cg.model = material::CagnouxGlennParameters{};
+  material::GradyKippParameters g;
+  g.max_flaws = 5;
+  gk5.model = g;
+  g.max_flaws = 12;
+  gk12.model = g;
+  material::add_damage_fields(s, none);
+  material::add_damage_fields(s, jc);
+  EXPECT_EQ(s.record_doubles(), solid_record);
+  EXPECT_FALSE(registered("flaw_strain") || registered("fracture_threshold"));
+  material::add_damage_fields(s, gk5);
+  EXPECT_EQ(s.max_flaws(), 5);
+  EXPECT_EQ(s.record_doubles(), solid_record + 5 + 2);
+  material::add_damage_fields(s, cg);
+  EXPECT_TRUE(registered("fracture_threshold") && registered("fragment_size"));
+  material::add_damage_fields(s, gk12);
+  material::add_damage_fields(s, gk5); // never narrows
+  EXPECT_EQ(s.max_flaws(), 12);
+  EXPECT_EQ(s.find("flaw_strain")->components, 12);
+  EXPECT_EQ(s.record_doubles(), solid_record + 12 + 2 + 2);
+  s.resize_real(3);
+  EXPECT_EQ(s.flaw_strain.size(), 36u);
+  EXPECT_THROW(s.enable_fracture_onset(), std::logic_error); // the store holds particles
+  core::ParticleStore hydro(3);
+  EXPECT_THROW(hydro.enable_flaws(4), std::logic_error); // no solid fields
 }

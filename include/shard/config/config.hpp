@@ -257,11 +257,8 @@ struct Config {
 // Whether the run needs the stress-tensor form of the equations: a material with strength or
 // artificial stress, or the kernel-gradient correction.
 bool solid_mechanics(const Config& cfg);
-// Whether any material has a damage model; the most flaws kept per particle (0: no flaws); and
-// whether any material has Cagnoux-Glenn damage.
+// Whether any material has a damage model.
 bool damage_models(const Config& cfg);
-int max_flaws(const Config& cfg);
-bool cagnoux_glenn(const Config& cfg);
 // Whether the run reports fragments: a [fragments] section or a damage model.
 bool reports_fragments(const Config& cfg);
 // Whether any material has the AFC equation of state (its particles carry mu_max).

@@ -23,9 +23,12 @@ public:
   // the particles are made, when any material has strength.
   void enable_solid();
   bool solid() const { return solid_; }
-  // Registers the fields of the damage models (after enable_solid): with max_flaws > 0 the
-  // flaws of the Grady-Kipp model, with cagnoux_glenn the onset threshold and fragment size.
-  void enable_damage(int max_flaws, bool cagnoux_glenn);
+  // Registers (after enable_solid) a flaw population of at least max_flaws activation strains
+  // per particle, with the flaw count and the active flaws; a second call may only widen it.
+  void enable_flaws(int max_flaws);
+  // Registers (after enable_solid) the fracture onset: a threshold stress and the fragment size
+  // set at onset.
+  void enable_fracture_onset();
   int max_flaws() const { return max_flaws_; }
   // Registers `compaction` (mu_max of a crushing equation of state), initially 0.
   void enable_compaction();
@@ -86,12 +89,13 @@ public:
   std::vector<double> artificial_stress;    // R_i of Gray et al. 2001, Pa/(kg/m^3)^2
   std::vector<double> gradient_correction;  // renormalisation matrix L_i (symmetric)
   std::vector<double> contact_normal;       // towards the other bodies (dim components)
-  // Damage (registered by enable_damage).
+  // Damage state (registered by enable_flaws and enable_fracture_onset, as the damage models
+  // declare).
   std::vector<double> flaw_strain;        // activation strains, ascending (max_flaws components)
   std::vector<double> flaw_count;         // flaws drawn in the particle (before keeping max_flaws)
   std::vector<double> active_flaws;       // flaws whose activation strain the strain exceeds
-  std::vector<double> fracture_threshold; // Pa, Cagnoux-Glenn onset stress
-  std::vector<double> fragment_size;      // m, Glenn-Chudnovsky size at onset, 0 before
+  std::vector<double> fracture_threshold; // Pa, onset stress
+  std::vector<double> fragment_size;      // m, fragment size at onset, 0 before
   std::vector<double> compaction;         // largest rho / rho0 - 1 reached (enable_compaction)
   // N, dim components: the force of the other bodies' particles on the particle, from the last
   // rate evaluation (enable_interface_force; a run of two or more bodies).
@@ -101,6 +105,7 @@ private:
   void add(const std::string& name, int components, const std::string& unit,
            std::vector<double>& data);
   void resize_all(std::size_t n);
+  void check_damage_registration(const char* what) const;
 
   int dim_;
   bool solid_ = false;

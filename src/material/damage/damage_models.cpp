@@ -13,6 +13,11 @@ std::unique_ptr<DamageModel> make_damage_model(const DamageParameters& damage,
   return model;
 }
 
+void add_damage_fields(core::ParticleStore& s, const DamageParameters& damage) {
+  DamageModels::visit(damage.model,
+                      [&]<class M>(const typename M::Parameters& p) { M::add_fields(s, p); });
+}
+
 bool has_damage(const DamageParameters& damage) {
   return !std::holds_alternative<NoDamageParameters>(damage.model);
 }

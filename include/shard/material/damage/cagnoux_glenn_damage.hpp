@@ -57,6 +57,8 @@ public:
                                            const StrengthParameters&) {
     return std::make_unique<CagnouxGlennDamage>(settings, p);
   }
+  // Its per-particle state: the onset threshold and the fragment size.
+  static void add_fields(core::ParticleStore& s, const Parameters&) { s.enable_fracture_onset(); }
 
   CagnouxGlennDamage(const DamageSettings& settings, const CagnouxGlennParameters& p)
       : settings_(settings), p_(p) {}

@@ -3,7 +3,8 @@
 // DamageModels (see model_list.hpp for what an entry provides). A damage entry also says whether
 // it grows cracks (`crack_growth`: the deck keys crack_speed and crack_dimension apply) and how
 // it couples (`couples_at_failure`, damage_model.hpp), reads its table with the material's
-// strength at hand, and makes its model with `make(settings, parameters, strength)`.
+// strength at hand, makes its model with `make(settings, parameters, strength)` and registers
+// the per-particle state it keeps with `add_fields(store, parameters)`.
 #include <array>
 #include <memory>
 #include <string_view>
@@ -33,6 +34,7 @@ struct NoDamage {
                                            const StrengthParameters&) {
     return nullptr;
   }
+  static void add_fields(core::ParticleStore&, const Parameters&) {}
 };
 
 using DamageModels = ModelList<NoDamage, GradyKippDamage, CagnouxGlennDamage, JohnsonCookFailure>;
@@ -45,6 +47,10 @@ struct DamageParameters : DamageSettings {
 // The model, or nullptr without damage.
 std::unique_ptr<DamageModel> make_damage_model(const DamageParameters& damage,
                                                const StrengthParameters& strength);
+
+// Registers the per-particle state the material's damage model keeps (its entry's add_fields),
+// in a store whose solid fields are registered and which holds no particles yet.
+void add_damage_fields(core::ParticleStore& s, const DamageParameters& damage);
 
 // Whether the material has a damage model (any but "none").
 bool has_damage(const DamageParameters& damage);

@@ -52,6 +52,10 @@ public:
                                            const StrengthParameters&) {
     return std::make_unique<GradyKippDamage>(settings, p);
   }
+  // Its per-particle state: the kept flaws' activation strains.
+  static void add_fields(core::ParticleStore& s, const Parameters& p) {
+    s.enable_flaws(p.max_flaws);
+  }
 
   GradyKippDamage(const DamageSettings& settings, const GradyKippParameters& p)
       : settings_(settings), p_(p) {}

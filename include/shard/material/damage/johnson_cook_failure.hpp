@@ -40,6 +40,8 @@ public:
                                            const StrengthParameters& strength) {
     return std::make_unique<JohnsonCookFailure>(p, strength);
   }
+  // No state beyond D (the failure indicator).
+  static void add_fields(core::ParticleStore&, const Parameters&) {}
 
   JohnsonCookFailure(const JohnsonCookFailureParameters& p, const StrengthParameters& strength);
   double advance(core::ParticleStore& s, std::size_t i, const DamageStep& step) const override;
