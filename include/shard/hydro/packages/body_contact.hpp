@@ -69,8 +69,8 @@ public:
   // heating. `visc_mg`: m_j g_ij Pi_ij of the pair viscosity. Always inlined: a call would take
   // the address of the loop's sums and keep them out of registers for every pair.
   template <int D>
-  [[gnu::always_inline]] void force(const core::ParticleStore& s, const PairGeometry<D>& pg, double visc_mg,
-             ParticleSums<D>& sum) const {
+  [[gnu::always_inline]] void force(const core::ParticleStore& s, const PairGeometry<D>& pg,
+                                    double visc_mg, ParticleSums<D>& sum) const {
     const std::size_t i = pg.i, j = pg.j;
     const double d = 0.5 * (s.h[i] + s.h[j]) / h_over_dx_;
     if (pg.r >= d)
