@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "shard/core/scoped_timer.hpp"
 #include "shard/parallel/cell_graph_partition.hpp"
@@ -20,45 +22,25 @@ int checked_int(std::size_t v) {
   return static_cast<int>(v);
 }
 
-// All-to-all of per-destination buffers; returns what every source sent, concatenated in rank
-// order, and the element count from each source.
-template <class T>
-std::vector<T> all_to_all(MPI_Comm comm, const std::vector<std::vector<T>>& out,
-                          std::vector<int>* counts_in = nullptr) {
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  const auto P = static_cast<std::size_t>(size);
-  std::vector<int> sc(P), rc(P), sd(P), rd(P);
-  std::vector<T> send;
-  for (std::size_t q = 0; q < P; ++q) {
-    sd[q] = checked_int(send.size());
-    sc[q] = checked_int(out[q].size());
-    send.insert(send.end(), out[q].begin(), out[q].end());
-  }
-  MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm);
-  std::size_t total = 0;
-  for (std::size_t q = 0; q < P; ++q) {
-    rd[q] = checked_int(total);
-    total += static_cast<std::size_t>(rc[q]);
-  }
-  std::vector<T> recv(total);
-  const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
-  MPI_Alltoallv(send.data(), sc.data(), sd.data(), type, recv.data(), rc.data(), rd.data(), type,
-                comm);
-  if (counts_in)
-    *counts_in = rc;
-  return recv;
-}
-
 using CellKey = std::array<std::int64_t, 3>;
+
+// The whole-particle records (every registered field, then id and material) of the route's rows,
+// sent along it; returns what arrived.
+std::pair<std::vector<double>, std::vector<std::int64_t>>
+exchange_records(const core::ParticleStore& s, const RowRoute& route) {
+  std::vector<double> reals;
+  std::vector<std::int64_t> ints;
+  for (const std::size_t i : route.rows())
+    s.pack(i, reals, ints);
+  return {route.exchange_packed(reals.data(), s.record_doubles()),
+          route.exchange_packed(ints.data(), 2)};
+}
 
 } // namespace
 
 Domain::Domain(MPI_Comm comm) : comm_(comm) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
-  send_.assign(static_cast<std::size_t>(size_), {});
-  recv_count_.assign(static_cast<std::size_t>(size_), 0);
 }
 
 void Domain::distribute_initial(core::ParticleStore& s) const {
@@ -187,32 +169,30 @@ RepartitionReport Domain::repartition(core::ParticleStore& s, const std::vector<
     owner[{table[e], table[e + 1], table[e + 2]}] = static_cast<int>(table[e + 3]);
 
   // Migration: every particle goes to the owner of its cell.
-  const auto P = static_cast<std::size_t>(size_);
-  std::vector<std::vector<double>> out_r(P);
-  std::vector<std::vector<std::int64_t>> out_i(P);
+  std::vector<std::vector<std::size_t>> leaving(static_cast<std::size_t>(size_));
   std::vector<char> keep(n, 1);
-  std::int64_t leaving = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int q = owner.at(key_of(i));
     if (q == rank_)
       continue;
-    s.pack(i, out_r[static_cast<std::size_t>(q)], out_i[static_cast<std::size_t>(q)]);
+    leaving[static_cast<std::size_t>(q)].push_back(i);
     keep[i] = 0;
-    ++leaving;
   }
   std::vector<double> in_r;
   std::vector<std::int64_t> in_i;
+  std::size_t left = 0;
   {
     core::ScopedTimer t(comm_seconds_);
-    in_r = all_to_all(comm_, out_r);
-    in_i = all_to_all(comm_, out_i);
+    const RowRoute route(comm_, leaving);
+    std::tie(in_r, in_i) = exchange_records(s, route);
+    left = route.rows().size();
   }
   s.compact_real(keep);
   const std::size_t stay = s.n_real(), arrived = in_i.size() / 2;
   s.resize_real(stay + arrived);
   for (std::size_t k = 0; k < arrived; ++k)
     s.unpack(stay + k, in_r.data() + k * s.record_doubles(), in_i.data() + k * 2);
-  rep.migrated = sum(leaving);
+  rep.migrated = sum(static_cast<std::int64_t>(left));
   rep.seconds = MPI_Wtime() - t0;
   return rep;
 }
@@ -243,10 +223,8 @@ void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions,
   std::vector<double> h_of(P);
   MPI_Allgather(&h_max, 1, MPI_DOUBLE, h_of.data(), 1, MPI_DOUBLE, comm_);
 
-  std::vector<std::vector<double>> out_r(P);
-  std::vector<std::vector<std::int64_t>> out_i(P);
+  std::vector<std::vector<std::size_t>> send(P);
   for (std::size_t q = 0; q < P; ++q) {
-    send_[q].clear();
     if (static_cast<int>(q) == rank_)
       continue;
     const double* boxes = all.data() + displs[q];
@@ -259,19 +237,15 @@ void Domain::build_halo(core::ParticleStore& s, const std::vector<Box>& regions,
         for (std::size_t d = 0; d < D; ++d)
           in = in && xi[d] >= boxes[b * 6 + d] - reach && xi[d] <= boxes[b * 6 + 3 + d] + reach;
         if (in) {
-          send_[q].push_back(i);
-          s.pack(i, out_r[q], out_i[q]);
+          send[q].push_back(i);
           break;
         }
       }
     }
   }
-  const auto in_r = all_to_all(comm_, out_r, nullptr);
-  std::vector<int> ic;
-  const auto in_i = all_to_all(comm_, out_i, &ic);
-  for (std::size_t q = 0; q < P; ++q)
-    recv_count_[q] = ic[q] / 2;
-  halo_size_ = in_i.size() / 2;
+  halo_ = RowRoute(comm_, send);
+  const auto [in_r, in_i] = exchange_records(s, halo_);
+  halo_size_ = halo_.received();
   const std::size_t base = s.n_real();
   s.resize_ghosts(halo_size_);
   for (std::size_t k = 0; k < halo_size_; ++k)
@@ -282,21 +256,18 @@ void Domain::update_halo(core::ParticleStore& s, const std::vector<FieldRef>& fi
   if (size_ == 1)
     return;
   core::ScopedTimer t(comm_seconds_);
-  const auto P = static_cast<std::size_t>(size_);
   std::size_t per = 0;
   for (const auto& f : fields)
     per += static_cast<std::size_t>(f.components);
-  std::vector<std::vector<double>> out(P);
-  for (std::size_t q = 0; q < P; ++q) {
-    out[q].reserve(send_[q].size() * per);
-    for (const std::size_t i : send_[q])
-      for (const auto& f : fields) {
-        const auto nc = static_cast<std::size_t>(f.components);
-        const double* src = f.data->data() + i * nc;
-        out[q].insert(out[q].end(), src, src + nc);
-      }
-  }
-  const auto in = all_to_all(comm_, out);
+  std::vector<double> out;
+  out.reserve(halo_.rows().size() * per);
+  for (const std::size_t i : halo_.rows())
+    for (const auto& f : fields) {
+      const auto nc = static_cast<std::size_t>(f.components);
+      const double* src = f.data->data() + i * nc;
+      out.insert(out.end(), src, src + nc);
+    }
+  const auto in = halo_.exchange_packed(out.data(), per);
   const std::size_t base = s.n_real();
   for (std::size_t k = 0; k < halo_size_; ++k) {
     const double* src = in.data() + k * per;

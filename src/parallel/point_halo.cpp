@@ -28,8 +28,7 @@ double distance2(const Box& box, const double* x, std::size_t dim) {
 } // namespace
 
 PointHalo::PointHalo(MPI_Comm comm, const std::vector<double>& points, std::size_t stride,
-                     std::size_t dim, double reach)
-    : comm_(comm) {
+                     std::size_t dim, double reach) {
   const std::size_t n = stride > 0 ? points.size() / stride : 0;
   const auto x = [&](std::size_t i) { return &points[i * stride]; };
   Box mine;
@@ -46,40 +45,20 @@ PointHalo::PointHalo(MPI_Comm comm, const std::vector<double>& points, std::size
 
   const int here = rank(comm);
   const auto P = static_cast<std::size_t>(size(comm));
-  send_counts_.assign(P, 0);
-  send_displs_.assign(P, 0);
-  recv_counts_.assign(P, 0);
-  recv_displs_.assign(P, 0);
+  std::vector<std::vector<std::size_t>> send(P);
   for (std::size_t r = 0; r < P; ++r) {
     Box box;
     std::copy_n(&corners[6 * r], 3, box.lo.begin());
     std::copy_n(&corners[6 * r + 3], 3, box.hi.begin());
-    send_displs_[r] = checked_count(send_.size());
-    if (static_cast<int>(r) != here && !box.empty()) {
-      for (std::size_t i = 0; i < n; ++i) {
-        if (distance2(box, x(i), dim) <= reach * reach) {
-          send_.push_back(i);
-        }
+    if (static_cast<int>(r) == here || box.empty())
+      continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (distance2(box, x(i), dim) <= reach * reach) {
+        send[r].push_back(i);
       }
     }
-    send_counts_[r] = checked_count(send_.size()) - send_displs_[r];
   }
-  MPI_Alltoall(send_counts_.data(), 1, MPI_INT, recv_counts_.data(), 1, MPI_INT, comm);
-  for (std::size_t r = 1; r < P; ++r) {
-    recv_displs_[r] = recv_displs_[r - 1] + recv_counts_[r - 1];
-  }
-}
-
-std::size_t PointHalo::received() const {
-  return recv_counts_.empty() ? 0
-                              : static_cast<std::size_t>(recv_displs_.back() + recv_counts_.back());
-}
-
-std::vector<int> PointHalo::scaled(std::vector<int> counts, int factor) {
-  for (int& c : counts) {
-    c *= factor;
-  }
-  return counts;
+  route_ = RowRoute(comm, send);
 }
 
 } // namespace shard::parallel

@@ -25,8 +25,9 @@ foreach(ranks 1 2 3 4)
                        ENVIRONMENT "${env}")
 endforeach()
 
-# One exchange of the fields the physics packages declare, in the halo and the boundary ghosts.
-add_executable(shard_mpi_exchange_tests mpi_test_main.cpp test_field_exchange.cpp)
+# The row route under every exchange, and one exchange of the fields the physics packages
+# declare, in the halo and the boundary ghosts.
+add_executable(shard_mpi_exchange_tests mpi_test_main.cpp test_field_exchange.cpp test_row_route.cpp)
 target_link_libraries(shard_mpi_exchange_tests PRIVATE shard_lib GTest::gtest)
 foreach(ranks 1 3)
   shard_mpi_environment(env ${ranks})

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "shard/core/particle_store.hpp"
+#include "shard/parallel/row_route.hpp"
 
 namespace shard::parallel {
 
@@ -80,8 +81,7 @@ public:
 private:
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
-  std::vector<std::vector<std::size_t>> send_; // per destination rank: local indices
-  std::vector<int> recv_count_;                // per source rank: particles
+  RowRoute halo_; // the real particles copied to each other rank's halo
   std::size_t halo_size_ = 0;
   mutable double comm_seconds_ = 0.0;
 };

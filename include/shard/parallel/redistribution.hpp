@@ -7,10 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <mpi.h>
-
 #include "shard/parallel/collective_error.hpp"
-#include "shard/parallel/collectives.hpp"
+#include "shard/parallel/row_route.hpp"
 
 namespace shard::parallel {
 
@@ -47,12 +45,7 @@ public:
   // Rows of `components` values each, local order in, block (id) order out.
   template <typename T> std::vector<T> to_blocks(const T* local, int components) const {
     const auto width = static_cast<std::size_t>(components);
-    std::vector<T> sent(send_order_.size() * width);
-    for (std::size_t k = 0; k < send_order_.size(); ++k) {
-      std::copy_n(local + send_order_[k] * width, width, sent.data() + k * width);
-    }
-    std::vector<T> arrived(slot_.size() * width);
-    exchange(sent.data(), arrived.data(), components, mpi_type<T>());
+    const std::vector<T> arrived = route_.exchange(local, width);
     std::vector<T> block(arrived.size());
     for (std::size_t k = 0; k < slot_.size(); ++k) {
       std::copy_n(arrived.data() + k * width, width, block.data() + slot_[k] * width);
@@ -61,15 +54,8 @@ public:
   }
 
 private:
-  static std::vector<int> displacements(const std::vector<int>& counts);
-  void exchange(const void* sent, void* arrived, int components, MPI_Datatype type) const;
-
-  const CollectiveCheck& col_;
-  int ranks_;
-  std::vector<int> send_counts_;
-  std::vector<int> recv_counts_;
-  std::vector<std::size_t> send_order_; // local rows, grouped by destination rank
-  std::vector<std::size_t> slot_;       // arrived row k goes to block row slot_[k]
+  RowRoute route_;                // local rows, grouped by destination rank
+  std::vector<std::size_t> slot_; // arrived row k goes to block row slot_[k]
   std::int64_t block_count_ = 0;
 };
 
