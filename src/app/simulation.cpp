@@ -157,6 +157,9 @@ RunSummary Simulation::run() {
     std::cout << "shard " << shard::version_string << ": " << cfg_.run.title << "\n  " << n_global
               << " particles, " << store_.dim() << "D, " << domain_.size() << " rank(s), end time "
               << cfg_.run.end_time << " s\n";
+  if (root && output_ && output_->replaced.total() > 0)
+    std::cout << "  --force: removed the earlier run's " << output_->replaced.describe()
+              << " from '" << output_->dir << "'\n";
 
   double t = resumed_ ? resume_.time : 0.0;
   std::int64_t step = resumed_ ? resume_.step : 0;

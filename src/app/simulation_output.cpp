@@ -2,6 +2,8 @@
 // checkpoints.
 #include "simulation_output.hpp"
 
+#include "output_directory.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -37,34 +39,16 @@ const std::vector<std::string> default_solid_fields = {
 const std::vector<std::string> default_model_fields = {"active_flaws", "fracture_threshold",
                                                        "fragment_size", "compaction"};
 
+fs::path checkpoint_dir(const config::Config& cfg) {
+  return cfg.checkpoint.dir.empty() ? fs::path(cfg.output.dir) / "checkpoints"
+                                    : fs::path(cfg.checkpoint.dir);
+}
+
 std::string basename_of(const config::Config& cfg) {
   if (!cfg.output.basename.empty())
     return cfg.output.basename;
   const std::string stem = fs::path(cfg.deck_path).stem().string();
   return stem.empty() ? "shard" : stem;
-}
-
-// The output directory must not hold an earlier run unless the user says so.
-void prepare_output_dir(const std::string& dir, const std::string& base, bool force,
-                        const parallel::Domain& dom) {
-  std::string problem;
-  if (dom.is_root()) {
-    std::error_code ec;
-    const fs::path p(dir);
-    if (fs::exists(p / (base + ".xdmf")) || fs::exists(p / "history.csv")) {
-      if (!force)
-        problem = "output directory '" + dir + "' holds an earlier run; use --force to overwrite";
-    }
-    if (problem.empty()) {
-      fs::create_directories(p, ec);
-      if (ec)
-        problem = "cannot create output directory '" + dir + "': " + ec.message();
-    }
-  }
-  // Rank 0 decides: every rank stops with its message (an input error, exit status 2).
-  parallel::broadcast(dom.comm(), problem, 0);
-  if (!problem.empty())
-    throw InputError(problem);
 }
 
 template <class T> std::vector<T> first_n(const std::vector<T>& values, std::size_t n) {
@@ -194,8 +178,12 @@ void Simulation::open_output(const RunState* resume) {
         output_->fields.push_back(name);
   if (std::find(output_->fields.begin(), output_->fields.end(), "x") == output_->fields.end())
     output_->fields.insert(output_->fields.begin(), "x");
-  // A restart continues its own run's directory.
-  prepare_output_dir(output_->dir, output_->basename, options_.force || resume != nullptr, domain_);
+  // A restart continues its own run's directory; --force replaces an earlier run.
+  output_->replaced = prepare_output_dir(output_->dir, checkpoint_dir(cfg_), output_->basename,
+                                         resume != nullptr ? OutputMode::resume
+                                         : options_.force  ? OutputMode::force
+                                                           : OutputMode::fresh,
+                                         domain_);
   const fs::path history = fs::path(output_->dir) / "history.csv";
   const fs::path bodies = fs::path(output_->dir) / "bodies.csv";
   std::vector<io::XdmfDump> earlier;
@@ -275,8 +263,7 @@ void Simulation::checkpoint(RunState& state) {
       state.dump_times.push_back(d.time);
       state.dump_steps.push_back(static_cast<double>(d.step));
     }
-  const fs::path dir = cfg_.checkpoint.dir.empty() ? fs::path(cfg_.output.dir) / "checkpoints"
-                                                   : fs::path(cfg_.checkpoint.dir);
+  const fs::path dir = checkpoint_dir(cfg_);
   const fs::path path = dir / checkpoint_name(basename_of(cfg_), state.step);
   std::string problem;
   if (domain_.is_root()) {

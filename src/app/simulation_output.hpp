@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "output_directory.hpp"
 #include "shard/app/simulation.hpp"
 #include "shard/io/body_history.hpp"
 #include "shard/io/history.hpp"
@@ -21,6 +22,7 @@ struct Simulation::Output {
   std::vector<std::unique_ptr<io::ProbeWriter>> probes; // in deck order
   std::vector<std::string> fields;
   int dumps = 0;
+  EarlierRun replaced; // the earlier run's files --force removed (rank 0)
 };
 
 } // namespace shard::app
