@@ -127,7 +127,7 @@ int run(int argc, char** argv, int rank) {
   try {
     cfg = shard::config::load_deck(deck);
     if (check)
-      shard::app::check_probes(cfg); // the probes' particles, as the run would choose them
+      shard::app::check_problem(cfg); // the initial particles, as the run makes them
   } catch (const shard::config::DeckError& e) {
     if (rank == 0)
       std::cerr << e.what() << "\n";

@@ -13,6 +13,7 @@
 #include "shard/integrate/state_check.hpp"
 #include "shard/parallel/collectives.hpp"
 #include "shard/setup/problem_setup.hpp"
+#include "shard/setup/setup_checks.hpp"
 #include "shard/version.hpp"
 #include "simulation_output.hpp"
 
@@ -54,6 +55,7 @@ Simulation::Simulation(config::Config cfg, MPI_Comm comm, RunOptions options)
       store_(config::dimension(cfg_.run.geometry)) {
   setup::register_fields(cfg_, store_);
   setup::build_particles(cfg_, store_);
+  setup::check_setup(cfg_, store_);
   select_probes(store_);
   domain_.distribute_initial(store_);
   propagator_ = integrate::make_propagator(cfg_, store_, domain_);

@@ -22,6 +22,7 @@
 #include "shard/parallel/collective_error.hpp"
 #include "shard/parallel/collectives.hpp"
 #include "shard/setup/problem_setup.hpp"
+#include "shard/setup/setup_checks.hpp"
 #include "shard/version.hpp"
 
 namespace shard::app {
@@ -85,12 +86,11 @@ std::vector<analysis::Fragment> fragments_of(const core::ParticleStore& s,
 
 } // namespace
 
-void check_probes(const config::Config& cfg) {
-  if (cfg.probes.empty())
-    return;
+void check_problem(const config::Config& cfg) {
   core::ParticleStore initial(config::dimension(cfg.run.geometry));
   setup::register_fields(cfg, initial);
   setup::build_particles(cfg, initial);
+  setup::check_setup(cfg, initial);
   for (const auto& probe : cfg.probes)
     (void)analysis::select_probe_particles(cfg, probe, initial);
 }

@@ -286,9 +286,10 @@ TEST(RankIndependence, Noh3DWithLimitedReconstruction) {
   compare_with_single_rank(cfg, 60, round_off);
 }
 
-// A 3D impact with strength: a Johnson-Cook copper sphere hits an elastic-plastic steel plate
-// lying on a rigid wall with friction, with the kernel-gradient correction, artificial stress
-// and a symmetry plane: every solid-mechanics field crosses the rank boundaries.
+// A 3D impact with strength: a Johnson-Cook copper hemisphere (the y >= 0 half of a sphere, cut
+// at the symmetry plane y = 0) hits an elastic-plastic steel plate lying on a rigid wall with
+// friction, with the kernel-gradient correction, artificial stress and the symmetry plane: every
+// solid-mechanics field crosses the rank boundaries.
 static config::Config impact3d(const std::string& extra) {
   return config::parse_deck(std::string(R"(
 [run]
@@ -313,7 +314,8 @@ strength = { type = "elastic-plastic", shear_modulus = 80e9, yield_stress = 1.0e
 
 [[body]]
 material = "copper"
-shape = { type = "sphere", center = [0.0, 0.0, 3.1e-3], radius = 2.0e-3 }
+shape = { type = "box", min = [-2.0e-3, 0.0, 1.1e-3], max = [2.0e-3, 2.0e-3, 5.1e-3] }
+within = { type = "sphere", center = [0.0, 0.0, 3.1e-3], radius = 2.0e-3 }
 spacing = 4.0e-4
 velocity = [30.0, 0.0, -500.0]
 

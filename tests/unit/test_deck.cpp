@@ -591,8 +591,8 @@ TEST(Deck, BadDeckCorpus) {
     const int line = std::stoi(first.substr(prefix.size(), colon - prefix.size()));
     const std::string substring = first.substr(colon + 2);
     try {
-      // As `shard --check` does: the deck, then the particles its probes would choose.
-      shard::app::check_probes(load_deck(entry.path().string()));
+      // As `shard --check` does: the deck, then the set-up checks and the probes' particles.
+      shard::app::check_problem(load_deck(entry.path().string()));
       ADD_FAILURE() << entry.path() << " was accepted";
     } catch (const DeckError& e) {
       EXPECT_EQ(e.where().line, line) << e.what();

@@ -69,9 +69,11 @@ struct RunSummary {
   std::vector<analysis::BodyContact> contacts;
 };
 
-// Chooses the particles of every [[probe]] of `cfg` from its initial lattice, as a run does,
-// and throws config::DeckError for a probe that finds none (for `shard --check`).
-void check_probes(const config::Config& cfg);
+// The checks a run makes of its initial particles, for `shard --check`: builds the problem's
+// particles, runs the set-up checks (setup/setup_checks.hpp) and chooses the particles of every
+// [[probe]] as a run does; throws config::DeckError for a broken set-up or a probe that finds
+// none.
+void check_problem(const config::Config& cfg);
 
 // Asks a running simulation to write a checkpoint and stop at the end of the current step
 // (async-signal-safe: for SIGTERM and SIGUSR1 handlers).
