@@ -64,7 +64,7 @@ int run(int argc, char** argv, int rank) {
                  "wall-clock limit HH:MM:SS: write a checkpoint and stop cleanly before it");
   app.add_flag("--check", check, "validate the deck and exit (0 valid, 2 invalid)");
   app.add_flag("--force", force, "write into an output directory that holds an earlier run");
-  app.add_flag("-q,--quiet", quiet, "no progress lines");
+  app.add_flag("-q,--quiet", quiet, "no progress lines (the header and summary stay)");
   app.add_flag("--version", version, "print the version and exit");
   try {
     app.parse(argc, argv);

@@ -128,7 +128,7 @@ RunSummary Simulation::run() {
   if (contacts_.size() != cfg_.bodies.size())
     contacts_.assign(cfg_.bodies.size(), {});
   const double E0 = sum.initial.total();
-  const bool root = domain_.is_root() && options_.progress;
+  const bool root = domain_.is_root() && options_.report;
   const std::int64_t n_global = domain_.sum(static_cast<std::int64_t>(store_.n_real()));
 
   auto history_row = [&](std::int64_t step, double t, double dt_now) {
@@ -176,7 +176,7 @@ RunSummary Simulation::run() {
     history_row(step, t, 0.0);
     sample_probes(step, t, t, true);
   }
-  double last_progress_wall = 0.0;
+  double last_progress_wall = 0.0, last_progress_t = t;
   std::int64_t last_progress_step = step;
   const double tiny = 1e-12 * end;
   double last_checkpoint_wall = 0.0, longest_step = 0.0;
@@ -232,7 +232,11 @@ RunSummary Simulation::run() {
                               w - last_progress_wall >= cfg_.output.progress_seconds)) {
       const auto tot = global_totals();
       const auto ph = propagator_->times();
-      const double left = t > 0 ? w * (end - t) / t : 0.0;
+      // The time left at the pace since the last progress line (wall time per simulated time),
+      // which follows the run as its time step changes; the first line has the run's pace so far.
+      const double pace =
+          t > last_progress_t ? (w - last_progress_wall) / (t - last_progress_t) : 0.0;
+      const double left = pace * (end - t);
       char line[320];
       std::snprintf(line, sizeof line,
                     "step %7lld  t %.4e s  dt %.3e s  N %lld  wall %s  left ~%s  dE/E %.2e  "
@@ -244,6 +248,7 @@ RunSummary Simulation::run() {
       if (domain_.is_root())
         std::cout << line << std::flush;
       last_progress_wall = w;
+      last_progress_t = t;
       last_progress_step = step;
     }
     dt = dt_next;

@@ -224,6 +224,7 @@ max = 0.1
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   app::Simulation sim(cfg, MPI_COMM_WORLD, opt);
   ImplosionRun out;
   try {

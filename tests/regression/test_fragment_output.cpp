@@ -98,6 +98,7 @@ Result run(const std::string& fragments_section) {
   r.cfg = config::parse_deck(deck(r.dir + "/out", fragments_section), "boxes.toml");
   app::RunOptions opt;
   opt.progress = false;
+  opt.report = false;
   app::Simulation sim(r.cfg, MPI_COMM_WORLD, opt);
   r.summary = sim.run();
   return r;

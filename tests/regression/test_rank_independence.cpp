@@ -171,6 +171,7 @@ void compare_with_single_rank(config::Config cfg, std::int64_t steps, double tol
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   app::Simulation world(cfg, MPI_COMM_WORLD, opt);
   const auto summary = world.run();
   const auto a = gather_by_id(world.store(), MPI_COMM_WORLD);
@@ -432,6 +433,7 @@ max = 1.0
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   app::Simulation sim(cfg, MPI_COMM_WORLD, opt);
   auto& s = sim.mutable_store();
   for (std::size_t i = 0; i < s.n_real(); ++i)
@@ -536,6 +538,7 @@ radius = 3.0e-4
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   app::Simulation world(cfg, MPI_COMM_WORLD, opt);
   world.run();
   if (rank != 0)

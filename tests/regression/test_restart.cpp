@@ -125,6 +125,7 @@ void check_restart(config::Config cfg, const std::string& dir, std::int64_t ever
                    std::int64_t from, double length, double speed) {
   app::RunOptions opt;
   opt.progress = false;
+  opt.report = false;
   cfg.output.dir = dir + "/out";
   cfg.checkpoint.every_steps = every;
   cfg.checkpoint.keep = 100;
@@ -241,6 +242,7 @@ every = 1.0e-8
   cfg.run.end_time = 1.0e-6;
   app::RunOptions opt;
   opt.progress = false;
+  opt.report = false;
   app::Simulation full(cfg, MPI_COMM_WORLD, opt);
   const auto summary = full.run();
   ASSERT_EQ(summary.probes.size(), 2u);

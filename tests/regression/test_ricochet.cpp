@@ -36,6 +36,7 @@ Ricochet run_ricochet(int obliquity) {
   app::RunOptions options;
   options.write_output = false;
   options.progress = false;
+  options.report = false;
   app::Simulation sim(cfg, MPI_COMM_WORLD, options);
   const auto summary = sim.run();
   const auto& v0 = cfg.bodies[0].velocity;

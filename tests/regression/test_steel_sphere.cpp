@@ -85,6 +85,7 @@ Debris run_sphere(const config::Config& cfg) {
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   app::Simulation sim(cfg, MPI_COMM_WORLD, opt);
   Debris out;
   count(sim.store(), out.mass_initial, out.particles_initial);

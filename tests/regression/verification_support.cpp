@@ -47,6 +47,7 @@ Run run(const config::Config& cfg) {
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   app::Simulation sim(cfg, MPI_COMM_WORLD, opt);
   Run out;
   out.summary = sim.run();
@@ -88,6 +89,7 @@ rates_of_initial_state(config::Config cfg,
   app::RunOptions opt;
   opt.write_output = false;
   opt.progress = false;
+  opt.report = false;
   auto sim = std::make_unique<app::Simulation>(cfg, MPI_COMM_WORLD, opt);
   prepare(sim->mutable_store());
   sim->run();

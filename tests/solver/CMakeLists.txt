@@ -7,3 +7,11 @@ add_test(NAME solver_small_impact_3d_np2
                  $<TARGET_FILE:shard> ${CMAKE_CURRENT_SOURCE_DIR}/small_impact_3d.toml 2)
 set_tests_properties(solver_small_impact_3d_np2 PROPERTIES LABELS solver PROCESSORS 2 TIMEOUT 900
                      ENVIRONMENT "${env}")
+
+# -q drops the progress lines and keeps the header and the summary.
+add_test(NAME solver_quiet_keeps_header_and_summary
+         COMMAND ${CMAKE_COMMAND} -DSHARD=$<TARGET_FILE:shard>
+                 -DDECK=${PROJECT_SOURCE_DIR}/inputs/examples/minimal.toml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/quiet_run -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_quiet_run.cmake)
+set_tests_properties(solver_quiet_keeps_header_and_summary PROPERTIES LABELS solver)

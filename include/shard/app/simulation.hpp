@@ -28,7 +28,8 @@ public:
 struct RunOptions {
   bool write_output = true; // dumps, XDMF, history and checkpoints (tests may run without)
   bool force = false;       // allow writing into a directory that holds an earlier run
-  bool progress = true;     // progress lines and summary on rank 0
+  bool progress = true;     // progress lines on rank 0 (-q turns them off)
+  bool report = true;       // the run's header and summary on rank 0
   // Wall-clock limit of the job in seconds (0: none): the run writes a checkpoint and stops
   // cleanly before it.
   double walltime = 0.0;
