@@ -51,6 +51,10 @@ void check_ascii_outside_strings(std::string_view text, const std::string& path)
            before == '.';
   };
   const auto reject = [&](std::size_t k) {
+    if (k == 0 && text.substr(0, 3) == "\xEF\xBB\xBF")
+      throw DeckError(path, position(k),
+                      "the file starts with a UTF-8 byte-order mark, which TOML does not allow "
+                      "here; save the deck as UTF-8 without BOM");
     throw DeckError(path, position(k),
                     "TOML syntax error: a non-ASCII character outside a string or comment, or "
                     "escaped by a backslash (keys and values other than strings are ASCII)");

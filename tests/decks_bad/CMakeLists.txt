@@ -16,3 +16,10 @@ add_test(NAME deck_good.minimal
                  -DDECK=${PROJECT_SOURCE_DIR}/inputs/examples/minimal.toml -DEXPECT_OK=ON
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
 set_tests_properties(deck_good.minimal PROPERTIES LABELS decks)
+
+# The README shows the example deck as it is.
+add_test(NAME deck_good.readme_shows_minimal
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DDECK=${PROJECT_SOURCE_DIR}/inputs/examples/minimal.toml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_deck.cmake)
+set_tests_properties(deck_good.readme_shows_minimal PROPERTIES LABELS decks)

@@ -584,6 +584,8 @@ TEST(Deck, BadDeckCorpus) {
     std::ifstream in(entry.path());
     std::string first;
     std::getline(in, first);
+    if (first.rfind("\xEF\xBB\xBF", 0) == 0) // a deck that tests the byte-order mark
+      first.erase(0, 3);
     const std::string prefix = "# expect: ";
     ASSERT_EQ(first.rfind(prefix, 0), 0u) << entry.path();
     const auto colon = first.find(": ", prefix.size());

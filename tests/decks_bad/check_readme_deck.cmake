@@ -1,0 +1,20 @@
+# The README's minimal deck is inputs/examples/minimal.toml from its [run] table on, verbatim.
+#
+#   cmake -DREADME=<README.md> -DDECK=<minimal.toml> -P check_readme_deck.cmake
+file(READ "${README}" readme)
+file(READ "${DECK}" deck)
+string(FIND "${readme}" "```toml\n" start)
+if(start LESS 0)
+  message(FATAL_ERROR "${README} has no ```toml block")
+endif()
+math(EXPR start "${start} + 8")
+string(SUBSTRING "${readme}" ${start} -1 rest)
+string(FIND "${rest}" "\n```" end)
+string(SUBSTRING "${rest}" 0 ${end} block)
+string(FIND "${deck}" "[run]" run)
+string(SUBSTRING "${deck}" ${run} -1 body)
+string(STRIP "${body}" body)
+string(STRIP "${block}" block)
+if(NOT block STREQUAL body)
+  message(FATAL_ERROR "the deck in ${README} differs from ${DECK} (from [run] on)")
+endif()
