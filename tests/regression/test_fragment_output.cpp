@@ -21,6 +21,7 @@
 #include "shard/app/simulation.hpp"
 #include "shard/config/deck.hpp"
 #include "shard/io/fragment_table.hpp"
+#include "verification_support.hpp"
 
 using namespace shard;
 namespace fs = std::filesystem;
@@ -46,23 +47,8 @@ max_steps = 5
 dir = ")" +
          dir + R"("
 every = 2.5e-8
-
-[[material]]
-name = "steel"
-density = 7850.0
-eos = { type = "us-up", c0 = 4570.0, s = 1.49, gamma0 = 2.17 }
-strength = { type = "elastic", shear_modulus = 80e9 }
-
-[[body]]
-material = "steel"
-shape = { type = "box", min = [0.0, 0.0, 0.0], max = [4.0e-3, 4.0e-3, 4.0e-3] }
-spacing = 1.0e-3
-
-[[body]]
-material = "steel"
-shape = { type = "box", min = [8.0e-3, 0.0, 0.0], max = [12.0e-3, 4.0e-3, 4.0e-3] }
-spacing = 1.0e-3
-)" + fragments_section;
+)" + verification::two_steel_boxes +
+         fragments_section;
 }
 
 int rank() {

@@ -13,6 +13,7 @@
 
 #include "shard/app/simulation.hpp"
 #include "shard/config/deck.hpp"
+#include "verification_support.hpp"
 
 using namespace shard;
 namespace fs = std::filesystem;
@@ -39,23 +40,7 @@ keep = 10
 
 [fragments]
 at_dumps = true
-
-[[material]]
-name = "steel"
-density = 7850.0
-eos = { type = "us-up", c0 = 4570.0, s = 1.49, gamma0 = 2.17 }
-strength = { type = "elastic", shear_modulus = 80e9 }
-
-[[body]]
-material = "steel"
-shape = { type = "box", min = [0.0, 0.0, 0.0], max = [4.0e-3, 4.0e-3, 4.0e-3] }
-spacing = 1.0e-3
-
-[[body]]
-material = "steel"
-shape = { type = "box", min = [8.0e-3, 0.0, 0.0], max = [12.0e-3, 4.0e-3, 4.0e-3] }
-spacing = 1.0e-3
-)";
+)" + verification::two_steel_boxes;
 }
 
 std::string run(const std::string& dir, int steps, bool force) {

@@ -13,6 +13,27 @@
 
 namespace shard::verification {
 
+// Two elastic steel boxes of 4 x 4 x 4 particles at rest, [0, 4 mm] and [8 mm, 12 mm] along x,
+// 5 spacings apart (no bond, no kernel overlap): two fragments of known mass and centre. The
+// [[material]] and [[body]] tables of the output tests.
+inline constexpr const char* two_steel_boxes = R"(
+[[material]]
+name = "steel"
+density = 7850.0
+eos = { type = "us-up", c0 = 4570.0, s = 1.49, gamma0 = 2.17 }
+strength = { type = "elastic", shear_modulus = 80e9 }
+
+[[body]]
+material = "steel"
+shape = { type = "box", min = [0.0, 0.0, 0.0], max = [4.0e-3, 4.0e-3, 4.0e-3] }
+spacing = 1.0e-3
+
+[[body]]
+material = "steel"
+shape = { type = "box", min = [8.0e-3, 0.0, 0.0], max = [12.0e-3, 4.0e-3, 4.0e-3] }
+spacing = 1.0e-3
+)";
+
 // OFHC copper with the Johnson-Cook constants of Johnson & Cook (1983) and artificial stress:
 // the [[material]] table of the solid tests that need one.
 inline constexpr const char* copper_johnson_cook = R"(
