@@ -73,6 +73,32 @@ material::CagnouxGlennDamage cagnoux_glenn_model(const config::DamageParameters&
   return {p, std::get<material::CagnouxGlennParameters>(p.model)};
 }
 
+// Cagnoux-Glenn with K_IC = 50 MPa m^(1/2), and one particle of threshold 1 GPa in hydrostatic
+// tension sigma.
+material::CagnouxGlennDamage cagnoux_glenn_50() {
+  config::DamageParameters p;
+  p.model = material::CagnouxGlennParameters{.fracture_toughness = 50e6};
+  return cagnoux_glenn_model(p);
+}
+core::ParticleStore cagnoux_glenn_particle(double sigma) {
+  auto s = one_particle(sigma, 0, true);
+  s.fracture_threshold[0] = 1e9;
+  return s;
+}
+
+// Advance holding the intact tension at sigma (the store's p = -(1 - D) sigma, as after the
+// equation of state) until fully damaged; returns the time of the steps taken.
+double time_to_failure_at(const material::DamageModel& model, core::ParticleStore& s,
+                          const material::DamageStep& st, double sigma) {
+  double t = 0.0;
+  while (s.damage[0] < 1.0) {
+    s.p[0] = -sigma * (1.0 - s.damage[0]);
+    model.advance(s, 0, st);
+    t += st.dt;
+  }
+  return t;
+}
+
 // Advance with a fixed stress until fully damaged; returns the time taken.
 double time_to_failure(const material::DamageModel& model, core::ParticleStore& s, double dt,
                        double support) {
@@ -204,12 +230,8 @@ TEST(GlennChudnovsky, SizeSolvesTheEnergyBalanceAndHasBothLimits) {
 }
 
 TEST(CagnouxGlennDamage, OnsetAtTheThresholdThenGrowthAtTheCrackSpeed) {
-  config::DamageParameters p;
-  p.model = material::CagnouxGlennParameters{.fracture_toughness = 50e6};
-  p.crack_dimension = 3;
-  const auto model = cagnoux_glenn_model(p);
-  auto s = one_particle(0.9e9, 0, true);
-  s.fracture_threshold[0] = 1e9;
+  const auto model = cagnoux_glenn_50();
+  auto s = cagnoux_glenn_particle(0.9e9);
   auto st = step_of(1e-9, 2e-3);
   st.tensile_strain_rate = 1e4;
   model.advance(s, 0, st);
@@ -220,21 +242,42 @@ TEST(CagnouxGlennDamage, OnsetAtTheThresholdThenGrowthAtTheCrackSpeed) {
   const double size =
       material::glenn_chudnovsky_size(1e9, 50e6, rho, young(), st.tensile_strain_rate);
   EXPECT_DOUBLE_EQ(s.fragment_size[0], size);
-  // D^(1/3) = 2 c_g t / s from the onset step on; full damage at t = s / (2 c_g).
-  const double cg = 0.4 * s.cs[0];
+  // D^(1/3) = 2 v t / s from the onset step on, at Freund's speed v = 0.4 c_L (1 - 1 / 1.05);
+  // full damage at t = s / (2 v).
+  const double cg = 0.4 * s.cs[0] * (1.0 - 1.0 / 1.05);
   EXPECT_NEAR(std::cbrt(s.damage[0]), 2.0 * cg * st.dt / size, 1e-12);
-  const double t = st.dt + time_to_failure(model, s, st.dt, 2e-3);
+  const double t = st.dt + time_to_failure_at(model, s, st, 1.05e9);
   EXPECT_NEAR(t, size / (2.0 * cg), st.dt);
+}
+
+TEST(CagnouxGlennDamage, CracksRunAtFreundsSpeedAcrossTheSmallerOfFragmentAndParticle) {
+  // v = c_g (1 - sigma_c / sigma_1): zero at the threshold, half the terminal speed at twice it.
+  EXPECT_EQ(material::freund_crack_speed(2000.0, 1e9, 1e9), 0.0);
+  EXPECT_EQ(material::freund_crack_speed(2000.0, 1e9, 0.5e9), 0.0);
+  EXPECT_DOUBLE_EQ(material::freund_crack_speed(2000.0, 1e9, 2e9), 1000.0);
+  EXPECT_DOUBLE_EQ(material::crack_growth_length(2e-3, 0.25e-3), 0.125e-3);
+  EXPECT_DOUBLE_EQ(material::crack_growth_length(0.1e-3, 0.25e-3), 0.05e-3);
+  EXPECT_DOUBLE_EQ(material::crack_growth_length(2e-3, 0.0), 1e-3);
+  // A particle of spacing 0.1 mm at twice its threshold: its fragment size (2 K_IC^2 /
+  // sigma_c^2 = 5 mm at a low rate) is larger, so D^(1/3) grows at v / (0.05 mm) and the
+  // particle fails after 0.05 mm / v, v = 0.4 c_L / 2.
+  const auto model = cagnoux_glenn_50();
+  auto s = cagnoux_glenn_particle(2e9);
+  auto st = step_of(1e-10, 2e-3);
+  st.particle_size = 0.1e-3;
+  const double v = 0.2 * s.cs[0];
+  model.advance(s, 0, st);
+  EXPECT_GT(s.fragment_size[0], st.particle_size);
+  EXPECT_NEAR(std::cbrt(s.damage[0]), v * st.dt / 0.05e-3, 1e-12);
+  const double t = st.dt + time_to_failure_at(model, s, st, 2e9);
+  EXPECT_NEAR(t, 0.05e-3 / v, st.dt);
 }
 
 TEST(CagnouxGlennDamage, GrowthStopsWhileTheIntactStressIsBelowTheThreshold) {
   // Onset at 1.05 sigma_c; then the tension of the intact material falls to 0.9 sigma_c (a
   // neighbouring crack's relief): D stays; back at 1.05 sigma_c it grows at the same rate.
-  config::DamageParameters p;
-  p.model = material::CagnouxGlennParameters{.fracture_toughness = 50e6};
-  const auto model = cagnoux_glenn_model(p);
-  auto s = one_particle(1.05e9, 0, true);
-  s.fracture_threshold[0] = 1e9;
+  const auto model = cagnoux_glenn_50();
+  auto s = cagnoux_glenn_particle(1.05e9);
   auto st = step_of(1e-9, 2e-3);
   st.tensile_strain_rate = 1e4;
   for (int n = 0; n < 3; ++n)

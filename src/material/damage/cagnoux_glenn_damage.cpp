@@ -1,5 +1,6 @@
 #include "shard/material/damage/cagnoux_glenn_damage.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "shard/config/deck_reader.hpp"
@@ -19,6 +20,14 @@ double glenn_chudnovsky_size(double sigma_c, double toughness, double rho, doubl
   return b > 1e-6 ? low_rate * 3.0 * std::sinh(std::asinh(b) / 3.0) / b : low_rate;
 }
 
+double freund_crack_speed(double terminal_speed, double threshold, double sigma_1) {
+  return sigma_1 > threshold ? terminal_speed * (1.0 - threshold / sigma_1) : 0.0;
+}
+
+double crack_growth_length(double fragment_size, double particle_size) {
+  return 0.5 * (particle_size > 0.0 ? std::min(fragment_size, particle_size) : fragment_size);
+}
+
 double CagnouxGlennDamage::advance(core::ParticleStore& s, std::size_t i,
                                    const DamageStep& step) const {
   double& D = s.damage[i];
@@ -35,8 +44,10 @@ double CagnouxGlennDamage::advance(core::ParticleStore& s, std::size_t i,
     s.fragment_size[i] =
         glenn_chudnovsky_size(s.fracture_threshold[i], p_.fracture_toughness, s.rho[i],
                               young_modulus(s, i, step.shear_modulus), step.tensile_strain_rate);
-  const double rate = 2.0 * settings_.crack_speed * s.cs[i] / s.fragment_size[i];
-  return grow_damage(D, rate, 1.0, settings_.crack_dimension, step);
+  const double length = crack_growth_length(s.fragment_size[i], step.particle_size);
+  const double speed =
+      freund_crack_speed(settings_.crack_speed * s.cs[i], s.fracture_threshold[i], sigma_1);
+  return grow_damage(D, speed / length, 1.0, settings_.crack_dimension, step);
 }
 
 CagnouxGlennDamage::Parameters CagnouxGlennDamage::read(const config::detail::TableReader& t,

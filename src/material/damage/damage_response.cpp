@@ -6,7 +6,8 @@
 namespace shard::material {
 
 DamageResponse::DamageResponse(const config::Config& cfg, double kernel_support)
-    : kernel_support_(kernel_support), damage_factor_(cfg.time.damage_factor) {
+    : kernel_support_(kernel_support), h_over_dx_(cfg.sph.h_over_dx),
+      damage_factor_(cfg.time.damage_factor) {
   for (const auto& m : cfg.materials) {
     models_.push_back(make_damage_model(m.damage, m.strength));
     couples_at_failure_.push_back(couples_at_failure(m.damage) ? 1 : 0);
@@ -50,6 +51,9 @@ double DamageResponse::advance(core::ParticleStore& s, const std::vector<double>
     DamageStep step;
     step.dt = dt;
     step.support_radius = kernel_support_ * s.h[i];
+    // The spacing of the particle's lattice: its smoothing length without the separation's
+    // shrinking, over h / dx.
+    step.particle_size = s.h[i] / (h_over_dx_ * smoothing_length_factor(s, i));
     step.shear_modulus = shear_modulus_[mat];
     step.tensile_strain_rate = largest_principal_value(strain_rate(L));
     step.damage_factor = damage_factor_;

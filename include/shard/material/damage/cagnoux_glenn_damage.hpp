@@ -12,9 +12,16 @@
 //       alpha = 3 sigma_c^2 / (rho E),         beta = 3 K_IC^2 e / (2 rho^2 c^2),  c^2 = E/rho,
 //     which tends to Grady's (24 K_IC^2 / (rho c e)^2)^(1/3) at high rates and to
 //     2 K_IC^2 / sigma_c^2 at low rates;
-//   - growth (Shard): cracks nucleated a distance s apart run at c_g = crack_speed c_L and join
-//     when they have crossed s/2, d(D^(1/d))/dt = 2 c_g / s, while sigma_1 >= sigma_c,i (the
-//     relief of a neighbouring crack stops a particle's growth).
+//   - crack speed (Freund 1990, Dynamic Fracture Mechanics: the crack-tip equation of motion
+//     K_IC = k(v) K_I, k(v) ~ 1 - v/c_R, c_g in place of c_R): with K_I proportional to sigma_1 and
+//     equal to K_IC at the threshold, v = c_g (1 - sigma_c,i / sigma_1), c_g = crack_speed c_L
+//     the terminal speed, zero at the threshold;
+//   - growth (Shard): D is the fraction of the particle's volume its cracks have relieved. They
+//     grow from their nuclei in both directions and relieve the volume they are the cracks of
+//     once they have crossed half of it: half the fragment size s, or half the particle's
+//     spacing Delta where that is smaller (the particle holds one crack),
+//       d(D^(1/d))/dt = v / l,   l = min(s, Delta) / 2,
+//     while sigma_1 > sigma_c,i (the relief of a neighbouring crack stops a particle's growth).
 #include <array>
 #include <memory>
 #include <string_view>
@@ -36,6 +43,13 @@ struct CagnouxGlennParameters {
 // the tensile strain rate (1/s, the low-rate limit for rate <= 0).
 double glenn_chudnovsky_size(double sigma_c, double toughness, double rho, double E,
                              double strain_rate);
+
+// Freund's crack speed v = terminal_speed (1 - threshold / sigma_1) (m/s), 0 at or below the
+// threshold (stresses in Pa, tension positive).
+double freund_crack_speed(double terminal_speed, double threshold, double sigma_1);
+// The length a particle's cracks cross to relieve it, min(s, Delta) / 2 (m), from the fragment
+// size s and the particle spacing Delta (m; s alone for Delta <= 0).
+double crack_growth_length(double fragment_size, double particle_size);
 
 class CagnouxGlennDamage final : public DamageModel {
 public:

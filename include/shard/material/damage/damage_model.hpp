@@ -30,6 +30,7 @@ struct DamageSettings {
 struct DamageStep {
   double dt = 0.0;                  // s
   double support_radius = 0.0;      // m, kappa h of the particle's kernel
+  double particle_size = 0.0;       // m, the particle's spacing Delta = h / h_over_dx
   double shear_modulus = 0.0;       // Pa, of the intact material
   double tensile_strain_rate = 0.0; // 1/s, largest principal value of sym(grad v)
   double damage_factor = 0.5;       // the [time] damage_factor

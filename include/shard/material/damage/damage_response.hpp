@@ -46,6 +46,7 @@ private:
   std::vector<double> shear_modulus_;
   std::vector<char> sum_exclusion_, smoothing_length_;
   double kernel_support_;
+  double h_over_dx_;
   double damage_factor_;
   bool any_ = false, uses_sum_exclusion_ = false;
 };
