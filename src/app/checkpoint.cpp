@@ -47,6 +47,7 @@ void write_checkpoint(MPI_Comm comm, const std::string& path, const config::Conf
   header.dimension = store.dim();
   header.title = cfg.run.title;
   header.deck_text = cfg.deck_text;
+  header.deck_overrides = config::join_overrides(cfg.deck_overrides);
   header.deck_path = cfg.deck_path;
   header.code_version = std::string(shard::version_string) + " (" + shard::git_describe + ")";
   header.state[marker] = {checkpoint_version};
@@ -92,9 +93,11 @@ Checkpoint read_checkpoint(const std::string& path) {
     fail("checkpoint format version " + std::to_string(scalar(marker)) + " is not " +
          std::to_string(checkpoint_version));
   // The deck as it was read, under its own name (which also names the output files).
-  c.cfg = config::parse_deck(c.contents.header.deck_text, c.contents.header.deck_path.empty()
-                                                              ? path + " (deck)"
-                                                              : c.contents.header.deck_path);
+  // The deck as it was read, with the overrides it was run with.
+  c.cfg = config::parse_deck(c.contents.header.deck_text,
+                             c.contents.header.deck_path.empty() ? path + " (deck)"
+                                                                 : c.contents.header.deck_path,
+                             config::split_overrides(c.contents.header.deck_overrides));
   c.state.time = scalar("time");
   c.state.step = static_cast<std::int64_t>(scalar("step"));
   c.state.dt = scalar("dt");

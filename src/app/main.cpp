@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "shard/app/simulation.hpp"
 #include "shard/config/deck.hpp"
@@ -56,12 +57,17 @@ int run(int argc, char** argv, int rank) {
                "Run a deck with `mpirun -n N shard deck.toml`.",
                "shard"};
   std::string deck, restart, walltime;
+  std::vector<std::string> overrides;
   bool check = false, force = false, quiet = false, version = false;
   app.add_option("deck", deck, "input deck (TOML)");
   app.add_option("--restart", restart,
                  "continue the run of a checkpoint file (its deck is inside it; no deck argument)");
   app.add_option("--walltime", walltime,
                  "wall-clock limit HH:MM:SS: write a checkpoint and stop cleanly before it");
+  app.add_option("--set", overrides,
+                 "override a deck key, --set key.path=value (repeatable; e.g. "
+                 "--set body.0.velocity=[0,0,-300] --set sph.kernel=cubic-spline)")
+      ->allow_extra_args(false);
   app.add_flag("--check", check, "validate the deck and exit (0 valid, 2 invalid)");
   app.add_flag("--force", force, "write into an output directory that holds an earlier run");
   app.add_flag("-q,--quiet", quiet, "no progress lines (the header and summary stay)");
@@ -87,6 +93,11 @@ int run(int argc, char** argv, int rank) {
       return exit_bad_input;
     }
     walltime_seconds = *seconds;
+  }
+  if (!restart.empty() && !overrides.empty()) {
+    if (rank == 0)
+      std::cerr << "shard: --restart continues the run as it was set up; --set applies to a deck\n";
+    return exit_bad_input;
   }
   if (!restart.empty() && !deck.empty()) {
     if (rank == 0)
@@ -125,7 +136,7 @@ int run(int argc, char** argv, int rank) {
   }
   shard::config::Config cfg;
   try {
-    cfg = shard::config::load_deck(deck);
+    cfg = shard::config::load_deck(deck, overrides);
     if (check)
       shard::app::check_problem(cfg); // the initial particles, as the run makes them
   } catch (const shard::config::DeckError& e) {

@@ -159,6 +159,12 @@ RunSummary Simulation::run() {
     std::cout << "shard " << shard::version_string << ": " << cfg_.run.title << "\n  " << n_global
               << " particles, " << store_.dim() << "D, " << domain_.size() << " rank(s), end time "
               << cfg_.run.end_time << " s\n";
+  if (root && !cfg_.deck_overrides.empty()) {
+    std::cout << "  the deck with";
+    for (const auto& o : cfg_.deck_overrides)
+      std::cout << " --set " << o;
+    std::cout << "\n";
+  }
   if (root && output_ && output_->replaced.total() > 0)
     std::cout << "  --force: removed the earlier run's " << output_->replaced.describe()
               << " from '" << output_->dir << "'\n";

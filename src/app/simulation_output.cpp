@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "shard/analysis/fragments.hpp"
+#include "shard/config/deck.hpp"
 #include "shard/core/scoped_timer.hpp"
 #include "shard/integrate/state_check.hpp"
 #include "shard/io/body_history.hpp"
@@ -327,6 +328,7 @@ void Simulation::write_dump(double time, std::int64_t step) {
   header.dimension = store_.dim();
   header.title = cfg_.run.title;
   header.deck_text = cfg_.deck_text;
+  header.deck_overrides = config::join_overrides(cfg_.deck_overrides);
   header.code_version = std::string(shard::version_string) + " (" + shard::git_describe + ")";
   char name[64];
   std::snprintf(name, sizeof name, "_%04d.h5", output_->dumps);
@@ -363,6 +365,7 @@ void Simulation::report_fragments(double time, std::int64_t step, RunSummary& su
   header.time = time;
   header.step = step;
   header.deck_text = cfg_.deck_text;
+  header.deck_overrides = config::join_overrides(cfg_.deck_overrides);
   header.link_factor = cfg_.fragments.link_factor;
   header.damage_threshold = cfg_.fragments.damage_threshold;
   io::write_fragment_csv(domain_.comm(), base + ".csv", table);

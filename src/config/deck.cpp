@@ -168,10 +168,12 @@ DeckError::DeckError(const std::string& path, SourcePosition where, const std::s
     : std::runtime_error(format_what(path, where, message)), path_(path), where_(where),
       message_(one_line(message)) {}
 
-Config parse_deck(std::string_view text, const std::string& path_for_messages) {
+Config parse_deck(std::string_view text, const std::string& path_for_messages,
+                  std::span<const std::string> overrides) {
   Config config;
   config.deck_path = path_for_messages;
   config.deck_text = std::string(text);
+  config.deck_overrides.assign(overrides.begin(), overrides.end());
 
   detail::check_ascii_outside_strings(text, path_for_messages);
   // The scan above follows TOML's lexical rules only as far as well-formed decks need: in a
@@ -180,7 +182,8 @@ Config parse_deck(std::string_view text, const std::string& path_for_messages) {
   // syntax error without toml++ ever classifying a non-ASCII character; once it passes, every
   // non-ASCII character lies inside a string or comment and the real text is safe to parse.
   (void)detail::parse_toml(detail::ascii_image(text), path_for_messages);
-  const toml::table root = detail::parse_toml(text, path_for_messages);
+  toml::table root = detail::parse_toml(text, path_for_messages);
+  detail::apply_overrides(root, overrides, path_for_messages);
 
   DeckContext deck(path_for_messages);
   check_top_level_keys(deck, root);
@@ -219,7 +222,7 @@ Config parse_deck(std::string_view text, const std::string& path_for_messages) {
   return config;
 }
 
-Config load_deck(const std::string& path) {
+Config load_deck(const std::string& path, std::span<const std::string> overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw DeckError(path, SourcePosition{}, "cannot open: is a directory");
@@ -237,7 +240,7 @@ Config load_deck(const std::string& path) {
   if (in.bad()) {
     throw DeckError(path, SourcePosition{}, "cannot open: read error");
   }
-  return parse_deck(buffer.str(), path);
+  return parse_deck(buffer.str(), path, overrides);
 }
 
 } // namespace shard::config

@@ -179,6 +179,9 @@ void DeckContext::fail(SourcePosition where, const std::string& message) const {
 }
 
 void DeckContext::fail(const toml::source_region& where, const std::string& message) const {
+  // A node of a `--set` override is reported by the override, not by a line of the deck.
+  if (where.path != nullptr && where.path->starts_with(override_source_prefix))
+    throw DeckError(path_, SourcePosition{}, *where.path + ": " + message);
   fail(position_of(where.begin), message);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The readers of a deck's sections, one file per topic; deck.cpp calls them in order. Private to
 // the deck loader.
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,5 +45,10 @@ void check_ascii_outside_strings(std::string_view text, const std::string& path)
 // The text with every non-ASCII character replaced by '?' (lines and columns kept).
 std::string ascii_image(std::string_view text);
 toml::table parse_toml(std::string_view text, const std::string& path);
+
+// deck_overrides.cpp
+// Applies `--set key.path=value` overrides to the parsed deck (config::parse_deck).
+void apply_overrides(toml::table& root, std::span<const std::string> overrides,
+                     const std::string& deck_path);
 
 } // namespace shard::config::detail

@@ -159,6 +159,8 @@ void write_fragment_hdf5(MPI_Comm comm, const std::string& path,
     file.attribute("time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &header.time);
     file.attribute("step", H5T_STD_I64LE, H5T_NATIVE_INT64, &header.step);
     file.string_attribute("deck", header.deck_text);
+    if (!header.deck_overrides.empty())
+      file.string_attribute("deck_overrides", header.deck_overrides);
     file.attribute("link_factor", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &header.link_factor);
     file.attribute("damage_threshold", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &header.damage_threshold);
     file.dataset("fragment", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 1, ids.data(), "1");

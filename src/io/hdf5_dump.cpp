@@ -56,6 +56,7 @@ void broadcast_header(MPI_Comm comm, DumpHeader& header) {
   parallel::broadcast(comm, header.deck_text);
   parallel::broadcast(comm, header.code_version);
   parallel::broadcast(comm, header.deck_path);
+  parallel::broadcast(comm, header.deck_overrides);
   std::uint64_t entries = header.state.size();
   parallel::broadcast(comm, entries);
   auto it = header.state.begin();
@@ -296,6 +297,8 @@ void write_file(const Collective& col, const std::string& tmp_path, const DumpHe
   file.write_string_attribute(root, "title", header.title);
   file.write_string_attribute(root, "deck", header.deck_text);
   file.write_string_attribute(root, "code_version", header.code_version);
+  if (!header.deck_overrides.empty())
+    file.write_string_attribute(root, "deck_overrides", header.deck_overrides);
   if (!header.deck_path.empty()) {
     file.write_string_attribute(root, "deck_path", header.deck_path);
   }

@@ -81,6 +81,8 @@ public:
     if (has_attribute(file.get(), "deck_path")) {
       header.deck_path = read_string_attribute(file.get(), "deck_path");
     }
+    if (has_attribute(file.get(), "deck_overrides"))
+      header.deck_overrides = read_string_attribute(file.get(), "deck_overrides");
     read_state(file.get(), header);
     if (header.dimension < 1 || header.dimension > 3) {
       fail("dimension attribute is " + std::to_string(header.dimension));

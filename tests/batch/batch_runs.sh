@@ -6,7 +6,9 @@
 #   walltime  --walltime stops the run cleanly, with a checkpoint, before the limit;
 #   corrupt   a truncated checkpoint, a plain dump, a foreign HDF5 file, a checkpoint with a
 #             wrong dataset size and a missing file are refused with exit 2 and a message;
-#   failure   a physics failure exits 3 and leaves a diagnostic dump of every field.
+#   failure   a physics failure exits 3 and leaves a diagnostic dump of every field;
+#   overrides --set gives the run of the edited deck, is recorded in the dumps, and a run stopped
+#             by SIGTERM and restarted from its checkpoint ends as the uninterrupted run.
 # Usage: batch_runs.sh SHARD DECK CASE
 set -uo pipefail
 shard=$1 deck=$2 case=$3
@@ -120,6 +122,32 @@ failure)
   /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert 'stress_deviator' in f and 'v_half' in f" "$dump" ||
     fail "the diagnostic dump lacks fields"
   echo "$(cat run.log)"
+  ;;
+overrides)
+  # Two overrides: an initial condition, and a constant the run uses at every step (so that a
+  # restart that lost it would differ).
+  sets=(--set 'body.0.velocity=[50.0, -250.0]' --set boundary.0.friction=0.4)
+  sed -e 's/^velocity = \[50.0, -300.0\]/velocity = [50.0, -250.0]/' \
+    -e 's/^friction = 0.2/friction = 0.4/' batch.toml >edited.toml
+  [ "$(cmp -l batch.toml edited.toml | wc -l)" -ge 2 ] || fail "the edit did not apply"
+  "$shard" -q edited.toml >edited.log 2>&1 || fail "edited deck exited $?"
+  mv out edited
+  "$shard" "${sets[@]}" batch.toml >set.log 2>&1 || fail "--set exited $?"
+  grep -qF -- "--set boundary.0.friction=0.4" set.log || fail "the header does not name it"
+  for field in /x /v /rho /u /stress_deviator; do
+    h5diff -q edited/edited_0003.h5 out/batch_0003.h5 "$field" "$field" ||
+      fail "$field differs between the edited deck and --set"
+  done
+  h5dump -a /deck_overrides out/batch_0003.h5 | grep -q "boundary.0.friction=0.4" ||
+    fail "the dump does not record the overrides"
+  # A restart continues with the overrides of its checkpoint: from the last checkpoint it
+  # reproduces the final dump bit for bit (every checkpoint restarts the run that writes it).
+  cp out/batch_0003.h5 final.h5
+  rm out/batch_0003.h5
+  "$shard" -q --restart "$(latest)" --set run.end_time=1 >refused.log 2>&1
+  [ $? -eq 2 ] || fail "--restart with --set was not refused with exit 2"
+  "$shard" -q --restart "$(latest)" >restart.log 2>&1 || fail "restart exited $?"
+  h5diff -q "$final" final.h5 || fail "the restarted run's final dump differs"
   ;;
 *)
   fail "unknown case"

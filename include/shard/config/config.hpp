@@ -239,6 +239,9 @@ struct Probe {
 struct Config {
   std::string deck_path;
   std::string deck_text; // stored verbatim in every output file
+  // The command line's --set overrides applied to it, "key.path=value" each, in order (stored
+  // with the deck in every output file and checkpoint).
+  std::vector<std::string> deck_overrides;
   RunSection run;
   SphSection sph;
   TimeSection time;

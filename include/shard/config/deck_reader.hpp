@@ -38,6 +38,10 @@ std::string format_number(double x);
 
 SourcePosition position_of(const toml::source_position& p);
 
+// The source name of the nodes of a command-line override, "--set key.path=value": a message
+// about them names the override instead of a line of the deck (deck_overrides.cpp).
+inline constexpr std::string_view override_source_prefix = "--set ";
+
 // "string", "integer", "float", "boolean", "table", "array", ...
 std::string_view type_name(const toml::node& node);
 

@@ -19,7 +19,8 @@ struct FragmentTableHeader {
   double time = 0.0; // s
   std::int64_t step = 0;
   std::string deck_text;
-  double link_factor = 1.0; // the bond definition used (analysis::FragmentOptions)
+  std::string deck_overrides; // --set overrides, one per line (attribute written when any)
+  double link_factor = 1.0;   // the bond definition used (analysis::FragmentOptions)
   double damage_threshold = 1.0;
 };
 

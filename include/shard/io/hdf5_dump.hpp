@@ -36,6 +36,9 @@ struct DumpHeader {
   std::string deck_text;
   std::string code_version;
   std::string deck_path; // the deck's file name (attribute "deck_path"; optional)
+  // The command line's --set overrides of the deck, one "key.path=value" per line (attribute
+  // "deck_overrides"; written when there are any).
+  std::string deck_overrides;
   // Named arrays of numbers stored as root attributes "state.<name>" (a checkpoint's run
   // state); empty for an ordinary dump.
   std::map<std::string, std::vector<double>> state;
