@@ -304,8 +304,10 @@ RunSummary Simulation::run() {
   sum.wall_seconds = wall();
   sum.final = global_totals();
   sum.energy_error = E0 != 0.0 ? std::abs(sum.final.total() - E0) / std::abs(E0) : 0.0;
+  // In r-z the sum of m v_r over rings is no conserved quantity (the hoop stress drives rings
+  // outwards with no opposing ring): the error counts the axial momentum only.
   double dp = 0.0;
-  for (int d = 0; d < 3; ++d) {
+  for (int d = config::cylindrical(cfg_.run.geometry) ? 1 : 0; d < 3; ++d) {
     const double diff = sum.final.momentum[static_cast<std::size_t>(d)] -
                         sum.initial.momentum[static_cast<std::size_t>(d)];
     dp += diff * diff;
